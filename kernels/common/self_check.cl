@@ -1,0 +1,45 @@
+/* self_check.cl — the kernel `viper info` and the runtime tests use to prove that a device
+ * compiles, runs and returns correct results.
+ *
+ * self_check_saxpy: reads x (float4[count]), writes y = scale * x + offset, and writes per
+ * work-group the sum of the y.x values into partial_sums (tree reduction in local memory),
+ * which exercises barriers and __local memory. Launch with local size VP_SELF_CHECK_LOCAL_SIZE
+ * and a global size rounded up to it.
+ *
+ * shared_layout: writes, for each struct in viper_shared.h, its sizeof and field offsets as the
+ * device compiler sees them, so the host can compare with its static_asserts.
+ */
+#include "common/viper_shared.h"
+
+__kernel __attribute__((reqd_work_group_size(VP_SELF_CHECK_LOCAL_SIZE, 1, 1)))
+void self_check_saxpy(__global const float4* x, __global float4* y,
+                      __global float* partial_sums, const vp_self_check_params params) {
+    __local float scratch[VP_SELF_CHECK_LOCAL_SIZE];
+    const uint i = get_global_id(0);
+    const uint lid = get_local_id(0);
+    float4 value = (float4)(0.0f);
+    if (i < params.count) {
+        value = params.scale * x[i] + params.offset;
+        y[i] = value;
+    }
+    scratch[lid] = (i < params.count) ? value.x : 0.0f;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    for (uint stride = VP_SELF_CHECK_LOCAL_SIZE / 2; stride > 0; stride /= 2) {
+        if (lid < stride) scratch[lid] += scratch[lid + stride];
+        barrier(CLK_LOCAL_MEM_FENCE);
+    }
+    if (lid == 0) partial_sums[get_group_id(0)] = scratch[0];
+}
+
+/* Offset of a member measured on a private instance (no null-pointer tricks). */
+#define VP_OFFSET_OF(object, field) ((uint)((char*)&(object).field - (char*)&(object)))
+
+__kernel void shared_layout(__global uint* out) {
+    if (get_global_id(0) != 0) return;
+    vp_self_check_params self_check;
+    out[0] = VP_SHARED_LAYOUT_VERSION;
+    out[1] = (uint)sizeof(vp_self_check_params);
+    out[2] = VP_OFFSET_OF(self_check, offset);
+    out[3] = VP_OFFSET_OF(self_check, scale);
+    out[4] = VP_OFFSET_OF(self_check, count);
+}

@@ -1,0 +1,27 @@
+# Tests mirror the source tree: tests/runtime/opencl tests libcompute/runtime/opencl, and so on.
+# Each folder of *_test.cpp files becomes one GoogleTest executable, registered with ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# PoCL caches compiled kernels; keep that cache inside the build tree (TOOLCHAIN.md).
+set(VIPER_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache"
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp:print_suppressions=0"
+    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+
+function(viper_add_test_folder name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE viper::compute GTest::gtest GTest::gmock GTest::gtest_main
+                        ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  viper_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 300)
+endfunction()
+
+viper_add_test_folder(runtime_opencl_tests runtime/opencl)
+viper_add_test_folder(runtime_data_tests runtime/data)
+viper_add_test_folder(runtime_simulator_tests runtime/simulator)
