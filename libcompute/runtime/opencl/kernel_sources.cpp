@@ -35,13 +35,16 @@ namespace {
 // Parses `#include "path"` (whitespace allowed around '#'); returns the path or empty.
 std::string_view included_path(std::string_view line) {
     const auto hash = line.find_first_not_of(" \t");
-    if (hash == std::string_view::npos || line[hash] != '#') return {};
+    if (hash == std::string_view::npos || line[hash] != '#')
+        return {};
     auto rest = line.substr(hash + 1);
     rest.remove_prefix(std::min(rest.find_first_not_of(" \t"), rest.size()));
-    if (!rest.starts_with("include")) return {};
+    if (!rest.starts_with("include"))
+        return {};
     const auto open = rest.find('"');
     const auto close = rest.find('"', open + 1);
-    if (open == std::string_view::npos || close == std::string_view::npos) return {};
+    if (open == std::string_view::npos || close == std::string_view::npos)
+        return {};
     return rest.substr(open + 1, close - open - 1);
 }
 
@@ -69,7 +72,8 @@ void expand_into(std::ostringstream& out, std::string_view text, std::string_vie
         } else {
             out << line << '\n';
         }
-        if (end == text.size()) break;
+        if (end == text.size())
+            break;
         start = end + 1;
     }
 }
