@@ -25,6 +25,7 @@ viper_set_warnings(viper_compute)
 
 install(TARGETS viper_compute EXPORT viperTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+list(FILTER VIPER_RUNTIME_HEADERS EXCLUDE REGEX "/detail/")  # private headers stay private
 foreach(header IN LISTS VIPER_RUNTIME_HEADERS)
   get_filename_component(dir ${header} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/viper/${dir})

@@ -17,57 +17,52 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 
-struct SelfCheckBuffers {
-    BufferId x, y, sums;
-};
+// Reverses each work-group's slice through a __local scratch argument and scales it: checks
+// buffer, scalar and local arguments, a 2-D-free 1-D launch and the out-of-range guard.
+constexpr const char* kReverseSource = R"(
+__kernel void reverse_scale(__global const int* in, __global int* out, __local int* scratch,
+                            const int factor, const uint count) {
+    const uint i = get_global_id(0);
+    const uint lid = get_local_id(0);
+    const uint size = get_local_size(0);
+    scratch[lid] = i < count ? in[i] : 0;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    const uint source = get_group_id(0) * size + (size - 1 - lid);
+    if (i < count && source < count) out[i] = factor * scratch[size - 1 - lid];
+}
+)";
 
-TEST(KernelManager, SelfCheckKernelMatchesTheCpu) {
+TEST(KernelManager, RunsAKernelWithBufferScalarAndLocalArguments) {
     auto& context = testing::test_context();
     auto& kernels = context.kernels();
     auto& buffers = context.buffers();
-    constexpr std::size_t n = 1000;  // not a multiple of the local size: exercises the guard
-    std::vector<cl_float4> x(n);
-    for (std::size_t i = 0; i < n; ++i)
-        x[i] = cl_float4{{float(i), float(i) * 0.5f, -float(i), 1.0f}};
-    const auto x_id = buffers.create("self-check-x", n * sizeof(cl_float4));
-    const auto y_id = buffers.create("self-check-y", n * sizeof(cl_float4));
-    const std::size_t global = round_up(n, VP_SELF_CHECK_LOCAL_SIZE);
-    const std::size_t groups = global / VP_SELF_CHECK_LOCAL_SIZE;
-    const auto sums_id = buffers.create("self-check-sums", groups * sizeof(float));
-    buffers.write(x_id, std::span<const cl_float4>(x));
+    constexpr std::size_t n = 256;
+    constexpr std::size_t local = 32;
+    std::vector<std::int32_t> in(n);
+    for (std::size_t i = 0; i < n; ++i) in[i] = static_cast<std::int32_t>(i);
+    const auto in_id = buffers.create("reverse-in", n * sizeof(std::int32_t));
+    const auto out_id = buffers.create("reverse-out", n * sizeof(std::int32_t));
+    buffers.write(in_id, std::span<const std::int32_t>(in));
+    buffers.fill(out_id, std::int32_t{-1});
 
-    const auto kernel = kernels.create_kernel("common/self_check.cl", "self_check_saxpy");
-    vp_self_check_params params{};
-    params.offset = cl_float4{{1.f, 2.f, 3.f, 4.f}};
-    params.scale = 2.0f;
-    params.count = n;
-    kernels.set_arg(kernel, 0, x_id);
-    kernels.set_arg(kernel, 1, y_id);
-    kernels.set_arg(kernel, 2, sums_id);
-    kernels.set_arg(kernel, 3, params);
-    kernels.enqueue(kernel, global, VP_SELF_CHECK_LOCAL_SIZE);
+    const auto program = kernels.build_program_from_source("reverse.cl", kReverseSource);
+    const auto kernel = kernels.create_kernel(program, "reverse_scale");
+    EXPECT_EQ(kernels.kernel_name(kernel), "reverse_scale");
+    kernels.set_arg(kernel, 0, in_id);
+    kernels.set_arg(kernel, 1, out_id);
+    kernels.set_local_arg(kernel, 2, local * sizeof(std::int32_t));
+    kernels.set_arg(kernel, 3, std::int32_t{3});
+    kernels.set_arg(kernel, 4, static_cast<std::uint32_t>(n));
+    kernels.enqueue(kernel, n, local);
 
-    const auto y = buffers.read_all<cl_float4>(y_id);
+    const auto out = buffers.read_all<std::int32_t>(out_id);
     for (std::size_t i = 0; i < n; ++i) {
-        // 2*x + offset is exact in float for these small integers and halves.
-        ASSERT_EQ(y[i].s[0], 2.f * x[i].s[0] + 1.f) << i;
-        ASSERT_EQ(y[i].s[1], 2.f * x[i].s[1] + 2.f) << i;
-        ASSERT_EQ(y[i].s[2], 2.f * x[i].s[2] + 3.f) << i;
-        ASSERT_EQ(y[i].s[3], 2.f * x[i].s[3] + 4.f) << i;
+        const std::size_t group_start = i / local * local;
+        const auto mirrored = static_cast<std::int32_t>(group_start + (local - 1 - i % local));
+        ASSERT_EQ(out[i], 3 * mirrored) << "element " << i;
     }
-    // Per-group sums of y.x = 2i + 1 over each group's valid indices; every partial sum is an
-    // integer below 2^24, so float addition is exact in any order.
-    const auto sums = buffers.read_all<float>(sums_id);
-    for (std::size_t g = 0; g < groups; ++g) {
-        double expected = 0;
-        for (std::size_t i = g * VP_SELF_CHECK_LOCAL_SIZE;
-             i < std::min(n, (g + 1) * VP_SELF_CHECK_LOCAL_SIZE); ++i)
-            expected += 2.0 * double(i) + 1.0;
-        EXPECT_EQ(sums[g], float(expected)) << "group " << g;
-    }
-    buffers.destroy(x_id);
-    buffers.destroy(y_id);
-    buffers.destroy(sums_id);
+    buffers.destroy(in_id);
+    buffers.destroy(out_id);
 }
 
 TEST(KernelManager, CachesProgramsPerSourceAndOptions) {

@@ -1,0 +1,11 @@
+// commands.hpp — the sub-commands of `viper`, each registered on the CLI11 app by one function.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace viper::cli {
+
+// `viper info [--device D]`: list OpenCL platforms and devices, run the self-check kernel.
+void add_info_command(CLI::App& app);
+
+}  // namespace viper::cli
