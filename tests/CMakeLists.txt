@@ -4,16 +4,16 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # PoCL caches compiled kernels; keep that cache inside the build tree (TOOLCHAIN.md).
-set(VIPER_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache"
-    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp:print_suppressions=0"
-    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+# (One variable only: a list here would be split into separate test properties. Sanitizer
+# options are compiled into the tests, see support/sanitizer_defaults.cpp.)
+set(VIPER_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache")
 
 function(viper_add_test_folder name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT sources)
     return()
   endif()
-  add_executable(${name} ${sources})
+  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/sanitizer_defaults.cpp)
   target_link_libraries(${name} PRIVATE viper::compute GTest::gtest GTest::gmock GTest::gtest_main
                         ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -26,3 +26,4 @@ viper_add_test_folder(runtime_opencl_tests runtime/opencl)
 viper_add_test_folder(runtime_data_tests runtime/data)
 viper_add_test_folder(runtime_simulator_tests runtime/simulator)
 add_subdirectory(install)
+add_subdirectory(cli)
