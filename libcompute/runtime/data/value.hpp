@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 
 namespace viper {
@@ -52,6 +53,29 @@ std::string_view to_string(ElementType type);
 using Value = std::variant<std::int32_t, std::uint32_t, float, Float2, Float3, Float4, Quaternion>;
 
 ElementType type_of(const Value& value);
+
+// The ElementType of a C++ element type: element_type_of<Float3>() == ElementType::Float3.
+// Used by the typed accessors of Attribute to check the requested type against the stored one.
+template <class T>
+constexpr ElementType element_type_of() {
+    static_assert(std::variant_size_v<Value> == 7);
+    if constexpr (std::is_same_v<T, std::int32_t>) {
+        return ElementType::Int;
+    } else if constexpr (std::is_same_v<T, std::uint32_t>) {
+        return ElementType::UInt;
+    } else if constexpr (std::is_same_v<T, float>) {
+        return ElementType::Float;
+    } else if constexpr (std::is_same_v<T, Float2>) {
+        return ElementType::Float2;
+    } else if constexpr (std::is_same_v<T, Float3>) {
+        return ElementType::Float3;
+    } else if constexpr (std::is_same_v<T, Float4>) {
+        return ElementType::Float4;
+    } else {
+        static_assert(std::is_same_v<T, Quaternion>, "not an element type of the data model");
+        return ElementType::Quaternion;
+    }
+}
 // "1.5", "(1, 2, 3)", "(0, 0, 0, 1)" — used by print and by error messages.
 std::string to_string(const Value& value);
 

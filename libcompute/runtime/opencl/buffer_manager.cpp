@@ -16,7 +16,8 @@ namespace {
 constexpr std::size_t kMinimumAllocation = 16;
 
 std::string mib(std::uint64_t bytes) {
-    const auto tenths = bytes * 10 / (1024 * 1024);
+    constexpr std::uint64_t kMiB = std::uint64_t{1} << 20;
+    const auto tenths = bytes * 10 / kMiB;
     return std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) + " MiB";
 }
 

@@ -224,7 +224,6 @@ DeviceInfo select_device(std::string_view selector) {
 }
 
 std::string describe(const DeviceInfo& device) {
-    constexpr double kMiB = 1024.0 * 1024.0;
     std::ostringstream out;
     out << device.name << " [" << to_string(device.kind) << ", platform " << device.platform_index
         << ":" << device.device_index << " " << device.platform_name << "]\n"
@@ -233,9 +232,9 @@ std::string describe(const DeviceInfo& device) {
         << "  compute units    " << device.compute_units << " @ " << device.max_clock_mhz
         << " MHz\n"
         << "  work-group max   " << device.max_work_group_size << "\n"
-        << "  global memory    " << device.global_memory_bytes / kMiB << " MiB (max allocation "
-        << device.max_allocation_bytes / kMiB << " MiB)\n"
-        << "  local memory     " << device.local_memory_bytes / 1024.0 << " KiB\n"
+        << "  global memory    " << (device.global_memory_bytes >> 20) << " MiB (max allocation "
+        << (device.max_allocation_bytes >> 20) << " MiB)\n"
+        << "  local memory     " << (device.local_memory_bytes >> 10) << " KiB\n"
         << "  float vector     " << device.preferred_float_vector_width << " preferred\n"
         << "  fp64             " << (device.supports_fp64 ? "yes" : "no") << "\n";
     return out.str();
