@@ -16,11 +16,11 @@
 
 #include <cstddef>
 #include <memory>
-#include <ranges>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "libcompute/runtime/data/indirect_range.hpp"
 #include "libcompute/runtime/data/object_group.hpp"
 #include "libcompute/runtime/data/parameters.hpp"
 
@@ -53,13 +53,8 @@ class DataSet {
     ObjectGroup& group(std::string_view name);
     const ObjectGroup& group(std::string_view name) const;
     // Object groups in insertion order (not the material group).
-    auto groups() {
-        return groups_ | std::views::transform([](auto& g) -> ObjectGroup& { return *g; });
-    }
-    auto groups() const {
-        return groups_ |
-               std::views::transform([](const auto& g) -> const ObjectGroup& { return *g; });
-    }
+    auto groups() { return indirect<ObjectGroup>(groups_); }
+    auto groups() const { return indirect<const ObjectGroup>(groups_); }
     std::vector<ObjectGroup*> groups_of_type(ObjectType type);
     std::vector<std::string> group_names() const;
 
@@ -92,12 +87,8 @@ class DataSets {
     const DataSet& get(std::string_view name) const;
     DataSet& get(std::size_t index);
     std::size_t size() const { return sets_.size(); }
-    auto all() {
-        return sets_ | std::views::transform([](auto& s) -> DataSet& { return *s; });
-    }
-    auto all() const {
-        return sets_ | std::views::transform([](const auto& s) -> const DataSet& { return *s; });
-    }
+    auto all() { return indirect<DataSet>(sets_); }
+    auto all() const { return indirect<const DataSet>(sets_); }
     std::vector<std::string> names() const;
 
     DataSet& active();  // Error when there is no data set

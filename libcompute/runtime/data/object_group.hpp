@@ -21,12 +21,12 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <ranges>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "libcompute/runtime/data/attribute.hpp"
+#include "libcompute/runtime/data/indirect_range.hpp"
 #include "libcompute/runtime/data/value.hpp"
 
 namespace viper {
@@ -82,13 +82,8 @@ class ObjectGroup {
     Attribute& attribute(std::string_view name);
     const Attribute& attribute(std::string_view name) const;
     // Base attributes in insertion order (views are not listed).
-    auto attributes() {
-        return attributes_ | std::views::transform([](auto& a) -> Attribute& { return *a; });
-    }
-    auto attributes() const {
-        return attributes_ |
-               std::views::transform([](const auto& a) -> const Attribute& { return *a; });
-    }
+    auto attributes() { return indirect<Attribute>(attributes_); }
+    auto attributes() const { return indirect<const Attribute>(attributes_); }
     std::vector<std::string> attribute_names() const;
 
     // ---- objects (every base attribute; see Attribute for the dirty ranges) ----

@@ -11,12 +11,12 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <ranges>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "libcompute/runtime/data/attribute.hpp"
+#include "libcompute/runtime/data/indirect_range.hpp"
 #include "libcompute/runtime/data/value.hpp"
 
 namespace viper {
@@ -58,13 +58,8 @@ class Parameters {
 
     std::size_t size() const { return parameters_.size(); }
     // All parameters sorted by name (views are not listed).
-    auto all() {
-        return parameters_ | std::views::transform([](auto& p) -> Attribute& { return *p.second; });
-    }
-    auto all() const {
-        return parameters_ |
-               std::views::transform([](const auto& p) -> const Attribute& { return *p.second; });
-    }
+    auto all() { return indirect<Attribute>(parameters_); }
+    auto all() const { return indirect<const Attribute>(parameters_); }
     std::vector<std::string> names() const;
 
     void capture_initial();
