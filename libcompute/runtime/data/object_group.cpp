@@ -121,30 +121,13 @@ Attribute* ObjectGroup::find_base(std::string_view name) const {
 }
 
 bool ObjectGroup::has_attribute(std::string_view name) const {
-    if (find_base(name) != nullptr) {
-        return true;
-    }
-    const auto view_name = split_view_name(name);
-    if (!view_name) {
-        return false;
-    }
-    const Attribute* base = find_base(view_name->base);
-    return base != nullptr && view_name->component < component_count(base->type());
+    return ViewCache::resolvable(name, [this](std::string_view n) { return find_base(n); });
 }
 
 Attribute& ObjectGroup::attribute(std::string_view name) {
-    if (Attribute* base = find_base(name)) {
-        return *base;
-    }
-    if (const auto view_name = split_view_name(name)) {
-        if (Attribute* base = find_base(view_name->base)) {
-            if (view_name->component >= component_count(base->type())) {
-                throw Error("group '" + name_ + "': attribute '" + base->name() + "' is " +
-                            std::string(to_string(base->type())) + ", it has no component '" +
-                            std::string(name.substr(view_name->base.size() + 1)) + "'");
-            }
-            return views_->view(*base, view_name->component);
-        }
+    const auto find = [this](std::string_view n) { return find_base(n); };
+    if (Attribute* found = views_->resolve(name, find, "group '" + name_ + "'", "attribute")) {
+        return *found;
     }
     throw Error("group '" + name_ + "': no attribute '" + std::string(name) +
                 "' (attributes: " + join_names(attribute_names()) + ")");

@@ -12,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <string_view>
 
 #include "libcompute/runtime/data/attribute.hpp"
 
@@ -19,8 +20,20 @@ namespace viper {
 
 class ViewCache {
   public:
+    // Finds a base attribute by its exact name, or returns nullptr.
+    using BaseLookup = std::function<Attribute*(std::string_view)>;
+
     // The view of `component` of `base`, created on first use. Throws what Attribute::view throws.
     Attribute& view(Attribute& base, std::size_t component);
+
+    // Resolves `name` as a base attribute or as a component view of one ("velocity.y").
+    // Returns nullptr when neither exists; throws Error, naming `owner` and `noun`
+    // ("group 'spheres'", "attribute"), when the base exists but has no such component.
+    Attribute* resolve(std::string_view name, const BaseLookup& find_base, std::string_view owner,
+                       std::string_view noun);
+
+    // True when resolve() would find something.
+    static bool resolvable(std::string_view name, const BaseLookup& find_base);
 
   private:
     std::mutex mutex_;
