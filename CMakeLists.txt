@@ -20,6 +20,7 @@ include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 include(cmake/ViperWarnings.cmake)
 include(cmake/ViperKernels.cmake)
+include(cmake/ViperLibrary.cmake)
 
 # ---- dependencies (Debian 12 packages, see setup.sh) ---------------------------------------------
 find_package(OpenCL 1.2 REQUIRED)
@@ -27,7 +28,9 @@ find_package(Threads REQUIRED)
 
 # ---- the library, bottom layer first (docs/architecture.md) -------------------------------------
 add_subdirectory(kernels)
-add_subdirectory(libcompute)
+add_subdirectory(libcompute)  # runtime (layer 2), simulators (4), cli (5)
+add_subdirectory(integrators)
+add_subdirectory(broadphase)
 
 if(VIPER_BUILD_TESTS)
   enable_testing()
