@@ -7,7 +7,8 @@
  * and a global size rounded up to it.
  *
  * shared_layout: writes, for each struct in viper_shared.h, its sizeof and field offsets as the
- * device compiler sees them, so the host can compare with its static_asserts.
+ * device compiler sees them (the order is listed in opencl/shared_types.hpp), so the host can
+ * compare them with its own.
  */
 #include "common/viper_shared.h"
 
@@ -37,9 +38,23 @@ void self_check_saxpy(__global const float4* x, __global float4* y,
 __kernel void shared_layout(__global uint* out) {
     if (get_global_id(0) != 0) return;
     vp_self_check_params self_check;
+    vp_grid_params grid;
+    vp_contact_params contact;
+    vp_dem_params dem;
     out[0] = VP_SHARED_LAYOUT_VERSION;
     out[1] = (uint)sizeof(vp_self_check_params);
     out[2] = VP_OFFSET_OF(self_check, offset);
     out[3] = VP_OFFSET_OF(self_check, scale);
     out[4] = VP_OFFSET_OF(self_check, count);
+    out[5] = (uint)sizeof(vp_grid_params);
+    out[6] = VP_OFFSET_OF(grid, cell_size);
+    out[7] = VP_OFFSET_OF(grid, cell_capacity);
+    out[8] = VP_OFFSET_OF(grid, skin);
+    out[9] = (uint)sizeof(vp_grid_status);
+    out[10] = (uint)sizeof(vp_contact_params);
+    out[11] = VP_OFFSET_OF(contact, friction);
+    out[12] = (uint)sizeof(vp_dem_params);
+    out[13] = VP_OFFSET_OF(dem, external_force);
+    out[14] = VP_OFFSET_OF(dem, dt);
+    out[15] = VP_OFFSET_OF(dem, material_count);
 }

@@ -29,7 +29,7 @@ typedef cl_float4 vp_float4;
 #endif
 
 /* Version of this header's layout; bump on any change so stale binaries are detected. */
-#define VP_SHARED_LAYOUT_VERSION 1
+#define VP_SHARED_LAYOUT_VERSION 2
 
 /* Work-group size the self-check and layout kernels are launched with. Fixed, because PoCL
  * JIT-compiles once per distinct local size (TOOLCHAIN.md). */
@@ -44,5 +44,62 @@ typedef struct vp_self_check_params {
     vp_uint pad0;
     vp_uint pad1;
 } vp_self_check_params;
+
+/* ---- neighbour search (kernels/broadphase/) ---------------------------------------------- */
+
+/* Work-group size of the per-particle kernels (broad phase, DEM, integrators). */
+#define VP_PARTICLE_LOCAL_SIZE 64
+
+/* Uniform grid of the binning broad phase (kernels/broadphase/uniform_grid.cl). Particles are
+ * binned by centre into cells of side cell_size >= the largest cutoff; centres outside the grid
+ * are clamped into its border cells, which keeps the 27-cell search complete. Each cell holds at
+ * most cell_capacity entries; overflow is detected and the host rebuilds with more room. */
+typedef struct vp_grid_params {
+    vp_float4 origin;       /* xyz: lower corner of cell (0, 0, 0) */
+    vp_float cell_size;     /* side of a cell */
+    vp_float inverse_cell_size;
+    vp_uint cells_x;
+    vp_uint cells_y;
+    vp_uint cells_z;
+    vp_uint cell_capacity;  /* entries per cell */
+    vp_uint particle_count;
+    vp_uint neighbour_capacity; /* entries per particle neighbour list */
+    vp_float skin;          /* added to R_i + R_j in the neighbour-list cutoff */
+    vp_uint pad0;
+    vp_uint pad1;
+    vp_uint pad2;
+} vp_grid_params;
+
+/* Overflow report of a broad-phase build, written by the device. */
+typedef struct vp_grid_status {
+    vp_uint max_cell_fill;       /* largest number of particles that fell into one cell */
+    vp_uint max_neighbour_count; /* largest neighbour-list length that was needed */
+    vp_uint pad0;
+    vp_uint pad1;
+} vp_grid_status;
+
+/* ---- DEM of spheres (kernels/dem/, docs/dem.md) -------------------------------------------- */
+
+/* Contact parameters of one material pair (docs/dem.md, pair rule). */
+typedef struct vp_contact_params {
+    vp_float stiffness;          /* k_n */
+    vp_float normal_damping;     /* c_n */
+    vp_float tangential_damping; /* c_t */
+    vp_float friction;           /* mu */
+} vp_contact_params;
+
+/* Per-step constants of the DEM kernels. */
+typedef struct vp_dem_params {
+    vp_float4 gravity;        /* xyz */
+    vp_float4 external_force; /* xyz, added to every sphere */
+    vp_float dt;
+    vp_float half_dt;
+    vp_uint sphere_count;
+    vp_uint wall_count;
+    vp_uint material_count;   /* the pair table is material_count x material_count */
+    vp_uint pad0;
+    vp_uint pad1;
+    vp_uint pad2;
+} vp_dem_params;
 
 #endif /* VIPER_KERNELS_COMMON_VIPER_SHARED_H */

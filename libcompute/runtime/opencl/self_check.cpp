@@ -1,5 +1,6 @@
 #include "libcompute/runtime/opencl/self_check.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 #include <vector>
@@ -21,15 +22,12 @@ bool layout_matches(ComputeContext& context, ProgramId program) {
     auto& kernels = context.kernels();
     auto& buffers = context.buffers();
     const auto kernel = kernels.create_kernel(program, "shared_layout");
-    const auto out = buffers.create("self-check layout", 16 * sizeof(std::uint32_t));
+    const auto out = buffers.create("self-check layout", kSharedLayout.size() * sizeof(std::uint32_t));
     kernels.set_arg(kernel, 0, out);
     kernels.enqueue(kernel, 1);
     const auto layout = buffers.read_all<std::uint32_t>(out);
     buffers.destroy(out);
-    return layout[0] == VP_SHARED_LAYOUT_VERSION && layout[1] == sizeof(vp_self_check_params) &&
-           layout[2] == offsetof(vp_self_check_params, offset) &&
-           layout[3] == offsetof(vp_self_check_params, scale) &&
-           layout[4] == offsetof(vp_self_check_params, count);
+    return std::equal(kSharedLayout.begin(), kSharedLayout.end(), layout.begin());
 }
 
 }  // namespace

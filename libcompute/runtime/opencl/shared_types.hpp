@@ -6,7 +6,9 @@
 // shared_layout kernel.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "kernels/common/viper_shared.h"
 
@@ -20,5 +22,36 @@ static_assert(alignof(vp_self_check_params) == 16);
 static_assert(offsetof(vp_self_check_params, offset) == 0);
 static_assert(offsetof(vp_self_check_params, scale) == 16);
 static_assert(offsetof(vp_self_check_params, count) == 20);
+
+static_assert(sizeof(vp_grid_params) == 64 && alignof(vp_grid_params) == 16);
+static_assert(offsetof(vp_grid_params, cell_size) == 16);
+static_assert(offsetof(vp_grid_params, cell_capacity) == 36);
+static_assert(offsetof(vp_grid_params, skin) == 48);
+static_assert(sizeof(vp_grid_status) == 16);
+static_assert(sizeof(vp_contact_params) == 16 && offsetof(vp_contact_params, friction) == 12);
+static_assert(sizeof(vp_dem_params) == 64 && alignof(vp_dem_params) == 16);
+static_assert(offsetof(vp_dem_params, external_force) == 16);
+static_assert(offsetof(vp_dem_params, dt) == 32);
+static_assert(offsetof(vp_dem_params, material_count) == 48);
+
+// What the shared_layout kernel (kernels/common/self_check.cl) must report, in its order.
+inline constexpr std::array<std::uint32_t, 16> kSharedLayout = {
+    VP_SHARED_LAYOUT_VERSION,
+    sizeof(vp_self_check_params),
+    offsetof(vp_self_check_params, offset),
+    offsetof(vp_self_check_params, scale),
+    offsetof(vp_self_check_params, count),
+    sizeof(vp_grid_params),
+    offsetof(vp_grid_params, cell_size),
+    offsetof(vp_grid_params, cell_capacity),
+    offsetof(vp_grid_params, skin),
+    sizeof(vp_grid_status),
+    sizeof(vp_contact_params),
+    offsetof(vp_contact_params, friction),
+    sizeof(vp_dem_params),
+    offsetof(vp_dem_params, external_force),
+    offsetof(vp_dem_params, dt),
+    offsetof(vp_dem_params, material_count),
+};
 
 }  // namespace viper

@@ -14,16 +14,14 @@ TEST(SharedTypes, DeviceLayoutMatchesTheHost) {
     auto& kernels = context.kernels();
     auto& buffers = context.buffers();
     const auto kernel = kernels.create_kernel("common/self_check.cl", "shared_layout");
-    const auto out = buffers.create("shared-layout", 16 * sizeof(std::uint32_t));
+    const auto out = buffers.create("shared-layout", kSharedLayout.size() * sizeof(std::uint32_t));
     buffers.fill(out, std::uint32_t{0xFFFFFFFF});
     kernels.set_arg(kernel, 0, out);
     kernels.enqueue(kernel, 1);
     const auto layout = buffers.read_all<std::uint32_t>(out);
-    EXPECT_EQ(layout[0], std::uint32_t{VP_SHARED_LAYOUT_VERSION});
-    EXPECT_EQ(layout[1], sizeof(vp_self_check_params));
-    EXPECT_EQ(layout[2], offsetof(vp_self_check_params, offset));
-    EXPECT_EQ(layout[3], offsetof(vp_self_check_params, scale));
-    EXPECT_EQ(layout[4], offsetof(vp_self_check_params, count));
+    // Every entry: a struct size or a field offset as the device compiler sees it.
+    for (std::size_t k = 0; k < kSharedLayout.size(); ++k)
+        EXPECT_EQ(layout[k], kSharedLayout[k]) << "entry " << k << " of shared_layout";
     buffers.destroy(out);
 }
 
