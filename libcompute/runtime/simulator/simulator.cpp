@@ -249,9 +249,11 @@ void Simulator::process_commands() {
             simulator.state_changed_.notify_all();
         }
     } count_processed{*this, batch.size()};
+    call_hook("before_commands", [&] { before_commands(); });
     for (const Command& command : batch) {
         std::visit(Applier{*this, command}, command);
     }
+    call_hook("after_commands", [&] { after_commands(); });
 }
 
 // ---- the main loop (thesis §3.1) ---------------------------------------------------------------

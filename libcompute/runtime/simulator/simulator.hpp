@@ -132,6 +132,10 @@ class Simulator {
     // ---- hooks, called in the simulator thread; the defaults do nothing ----
     // Before every iteration and before the thread sleeps or exits: wait for queued device work.
     virtual void finish_device_work() {}
+    // Around every batch of commands (only when there is one): before, e.g. to copy device data
+    // to the host so commands act on current values; after, e.g. to upload what they changed.
+    virtual void before_commands() {}
+    virtual void after_commands() {}
     // After AddObjects/RemoveObjects changed a group of the active data set (resize buffers).
     virtual void on_objects_changed(ObjectGroup& group);
     virtual void on_data_set_switched() {}

@@ -77,6 +77,7 @@ class RecordingSimulator : public Simulator {
     int resets() const { return resets_; }
 
     // Safe from any thread.
+    const std::vector<std::string>& command_hooks() const { return command_hooks_; }
     bool in_iteration() const { return in_iteration_.load(); }
     int torn_reads() const { return torn_reads_.load(); }
     std::uint64_t device_finishes() const { return device_finishes_.load(); }
@@ -97,6 +98,12 @@ class RecordingSimulator : public Simulator {
     }
     void on_objects_changed(ObjectGroup& group) override {
         objects_changed_.emplace_back(group.name(), group.size());
+    }
+    void before_commands() override {
+        command_hooks_.push_back("before@" + std::to_string(iteration()));
+    }
+    void after_commands() override {
+        command_hooks_.push_back("after@" + std::to_string(iteration()));
     }
     void on_data_set_switched() override { ++data_set_switches_; }
     void on_reset() override { ++resets_; }
@@ -119,6 +126,7 @@ class RecordingSimulator : public Simulator {
     }
 
     std::vector<std::string> log_;
+    std::vector<std::string> command_hooks_;  // "before@<iteration>", "after@<iteration>"
     std::vector<std::pair<std::string, std::size_t>> objects_changed_;
     std::vector<std::string> parameters_changed_;
     int data_set_switches_ = 0;

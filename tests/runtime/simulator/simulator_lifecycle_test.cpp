@@ -50,6 +50,15 @@ TEST(SimulatorWithoutThread, RunsTheControlSequenceOncePerIteration) {
     EXPECT_EQ(simulator.device_finishes(), 3u) << "before each iteration and before returning";
 }
 
+TEST(SimulatorWithoutThread, HooksSurroundEachBatchOfCommandsOnce) {
+    RecordingSimulator simulator;
+    simulator.run_iterations(1);  // no commands: no hooks
+    simulator.submit(commands::Custom{"one", [](Simulator&) {}});
+    simulator.submit(commands::Custom{"two", [](Simulator&) {}});
+    simulator.run_iterations(1);
+    EXPECT_THAT(simulator.command_hooks(), ElementsAre("before@1", "after@1"));
+}
+
 TEST(SimulatorWithoutThread, ReprogrammingBetweenIterationsTakesEffectOnTheNextIteration) {
     RecordingSimulator simulator;
     simulator.run_iterations(1);
