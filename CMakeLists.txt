@@ -6,6 +6,7 @@ project(viper VERSION 0.1.0 DESCRIPTION "Portable OpenCL kernels for interactive
 option(VIPER_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(VIPER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VIPER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VIPER_BUILD_BENCHMARKS "Build the Google Benchmark suites (bench/)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,6 +33,9 @@ add_subdirectory(libcompute)  # runtime (layer 2), simulators (4), cli (5)
 add_subdirectory(integrators)
 add_subdirectory(broadphase)
 
+if(VIPER_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 if(VIPER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

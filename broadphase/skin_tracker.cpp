@@ -1,0 +1,70 @@
+#include "broadphase/skin_tracker.hpp"
+
+#include "kernels/common/viper_shared.h"
+#include "libcompute/runtime/opencl/buffer_manager.hpp"
+#include "libcompute/runtime/opencl/kernel_manager.hpp"
+
+namespace viper {
+
+SkinTracker::SkinTracker(ComputeContext& context) : context_(context) {
+    auto& kernels = context.kernels();
+    const auto program = kernels.build_program("broadphase/skin.cl");
+    check_ = kernels.create_kernel(program, "skin_check");
+    remember_ = kernels.create_kernel(program, "skin_remember");
+    flag_ = context.buffers().create("skin rebuild flag", sizeof(vp_uint));
+}
+
+SkinTracker::~SkinTracker() {
+    auto& buffers = context_.buffers();
+    for (const auto id : {built_position_, built_position_low_, flag_})
+        if (id != kNoBuffer && buffers.exists(id))
+            buffers.destroy(id);
+}
+
+bool SkinTracker::needs_rebuild(const ParticleBuffers& particles, float skin) {
+    ++checks_;
+    if (skin <= 0.f || particles.count != remembered_count_)
+        return true;
+    if (particles.count == 0)
+        return false;
+    auto& buffers = context_.buffers();
+    auto& kernels = context_.kernels();
+    const vp_uint zero = 0;
+    buffers.write(flag_, 0, &zero, sizeof(zero));
+    kernels.set_arg(check_, 0, particles.position);
+    kernels.set_arg(check_, 1, particles.position_low);
+    kernels.set_arg(check_, 2, built_position_);
+    kernels.set_arg(check_, 3, built_position_low_);
+    kernels.set_arg(check_, 4, flag_);
+    kernels.set_arg(check_, 5, 0.5f * skin);
+    kernels.set_arg(check_, 6, particles.count);
+    kernels.enqueue(check_, round_up(particles.count, VP_PARTICLE_LOCAL_SIZE),
+                    VP_PARTICLE_LOCAL_SIZE);
+    vp_uint rebuild = 0;
+    buffers.read(flag_, 0, &rebuild, sizeof(rebuild));
+    return rebuild != 0;
+}
+
+void SkinTracker::remember(const ParticleBuffers& particles) {
+    auto& buffers = context_.buffers();
+    auto& kernels = context_.kernels();
+    const auto bytes = std::size_t{particles.count} * sizeof(cl_float4);
+    for (BufferId* id : {&built_position_, &built_position_low_}) {
+        if (*id == kNoBuffer)
+            *id = buffers.create("skin built positions", bytes);
+        else if (buffers.size(*id) < bytes)
+            buffers.resize(*id, bytes, false);
+    }
+    remembered_count_ = particles.count;
+    if (particles.count == 0)
+        return;
+    kernels.set_arg(remember_, 0, particles.position);
+    kernels.set_arg(remember_, 1, particles.position_low);
+    kernels.set_arg(remember_, 2, built_position_);
+    kernels.set_arg(remember_, 3, built_position_low_);
+    kernels.set_arg(remember_, 4, particles.count);
+    kernels.enqueue(remember_, round_up(particles.count, VP_PARTICLE_LOCAL_SIZE),
+                    VP_PARTICLE_LOCAL_SIZE);
+}
+
+}  // namespace viper

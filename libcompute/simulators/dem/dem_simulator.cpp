@@ -1,0 +1,364 @@
+#include "libcompute/simulators/dem/dem_simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "kernels/common/viper_shared.h"
+#include "libcompute/runtime/data/device_sync.hpp"
+#include "libcompute/runtime/error.hpp"
+#include "libcompute/runtime/opencl/buffer_manager.hpp"
+#include "libcompute/runtime/opencl/kernel_manager.hpp"
+
+namespace viper::dem {
+
+namespace {
+
+constexpr const char* kAdvancePositions = "advance positions and rotations";
+constexpr const char* kUpdateNeighbours = "update neighbour lists";
+constexpr const char* kResetForces = "reset forces and torques";
+constexpr const char* kSphereCollisions = "sphere collisions";
+constexpr const char* kBoundaryCollisions = "boundary collisions";
+constexpr const char* kGravity = "gravity";
+constexpr const char* kAdvanceVelocities = "advance velocities";
+constexpr const char* kCopyToHost = "copy to host";
+
+// A domain bound beyond this is "unbounded": the grid then covers the spheres' bounding box.
+constexpr float kUnbounded = 1e29f;
+
+std::uint32_t checked_count(std::size_t n, const std::string& what) {
+    if (n > std::numeric_limits<std::uint32_t>::max() / 2)
+        throw Error(what + ": " + std::to_string(n) + " elements are more than viper supports");
+    return static_cast<std::uint32_t>(n);
+}
+
+cl_float4 to_cl(const Float3& v) {
+    return cl_float4{{v.x, v.y, v.z, 0.f}};
+}
+
+void launch(KernelManager& kernels, KernelId kernel, std::uint32_t count) {
+    if (count == 0)
+        return;
+    kernels.enqueue(kernel, round_up(count, VP_PARTICLE_LOCAL_SIZE), VP_PARTICLE_LOCAL_SIZE);
+}
+
+// The region the broad phase grid covers: the closed domain if it has one, else the spheres'
+// bounding box with a margin (spheres leaving it are still found, only less efficiently).
+void grid_bounds(const DataSet& set, const ObjectGroup& spheres, float max_radius, Float3& min,
+                 Float3& max) {
+    min = set.parameters().as<Float3>("domain_min");
+    max = set.parameters().as<Float3>("domain_max");
+    const bool bounded = std::abs(min.x) < kUnbounded && std::abs(min.y) < kUnbounded &&
+                         std::abs(min.z) < kUnbounded && std::abs(max.x) < kUnbounded &&
+                         std::abs(max.y) < kUnbounded && std::abs(max.z) < kUnbounded;
+    if (bounded || spheres.size() == 0) {
+        if (!bounded)
+            min = Float3{}, max = Float3{1, 1, 1};
+        return;
+    }
+    const auto& position = spheres.attribute("position");
+    min = max = position.at<Float3>(0);
+    for (std::size_t i = 1; i < spheres.size(); ++i) {
+        const auto& p = position.at<Float3>(i);
+        min = Float3{std::min(min.x, p.x), std::min(min.y, p.y), std::min(min.z, p.z)};
+        max = Float3{std::max(max.x, p.x), std::max(max.y, p.y), std::max(max.z, p.z)};
+    }
+    const float margin =
+        2.f * max_radius + 0.1f * std::max({max.x - min.x, max.y - min.y, max.z - min.z});
+    min = Float3{min.x - margin, min.y - margin, min.z - margin};
+    max = Float3{max.x + margin, max.y + margin, max.z + margin};
+}
+
+}  // namespace
+
+struct DemSimulator::Bound {
+    std::uint32_t spheres = 0;
+    std::uint32_t walls = 0;
+    std::uint32_t materials = 0;
+    TranslationBuffers translation;
+    RotationBuffers rotation;
+    BufferId velocity, angular_velocity, radius, material;
+    BufferId wall_point, wall_normal, wall_material;
+    ParticleBuffers particles;
+    BroadphaseSettings settings;
+};
+
+DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptions options)
+    : Simulator("dem"),
+      context_(context),
+      options_(std::move(options)),
+      integrator_(context),
+      broadphase_(make_broadphase(options_.broadphase, context)),
+      skin_(context) {
+    this->data_sets() = std::move(data_sets);
+    auto& kernels = context.kernels();
+    const auto program = kernels.build_program("dem/dem.cl");
+    sphere_kernel_ = kernels.create_kernel(program, "dem_sphere_collisions");
+    wall_kernel_ = kernels.create_kernel(program, "dem_wall_collisions");
+    gravity_kernel_ = kernels.create_kernel(program, "dem_gravity");
+
+    auto& sequence = control_sequence();
+    sequence.register_step(kAdvancePositions, [this] { advance_positions_and_rotations(); });
+    sequence.register_step(kUpdateNeighbours, [this] { update_neighbour_lists(); });
+    sequence.register_step(kResetForces, [this] { reset_forces_and_torques(); });
+    sequence.register_step(kSphereCollisions, [this] { sphere_collisions(); });
+    sequence.register_step(kBoundaryCollisions, [this] { boundary_collisions(); });
+    sequence.register_step(kGravity, [this] { gravity(); });
+    sequence.register_step(kAdvanceVelocities, [this] {
+        advance_velocities();
+        ++steps_;
+        time_ += static_cast<double>(this->data_sets().active().parameters().as<float>("dt"));
+    });
+    sequence.register_step(kCopyToHost, [this] { copy_to_host(); });
+    sequence.program({kAdvancePositions, kUpdateNeighbours, kResetForces, kSphereCollisions,
+                      kBoundaryCollisions, kGravity, kAdvanceVelocities});
+
+    bind();
+    if (options_.prime_forces)
+        evaluate_forces();
+    context_.finish();
+}
+
+DemSimulator::~DemSimulator() {
+    shutdown();
+    auto& buffers = context_.buffers();
+    release_device_buffers(data_sets(), buffers, BufferRole::Simulation);
+    if (pair_table_ != kNoBuffer)
+        buffers.destroy(pair_table_);
+}
+
+void DemSimulator::set_clock(std::uint64_t steps, double time) {
+    steps_ = steps;
+    time_ = time;
+}
+
+// ---- host <-> device --------------------------------------------------------------------------
+
+void DemSimulator::bind() {
+    auto& buffers = context_.buffers();
+    allocate_device_buffers(data_sets(), buffers, BufferRole::Simulation);
+    auto& set = data_sets().active();
+    push_dirty(set, buffers, BufferRole::Simulation);
+
+    auto& spheres = set.group(options_.spheres);
+    auto& walls = set.group(options_.walls);
+    auto b = std::make_unique<Bound>();
+    b->spheres = checked_count(spheres.size(), "group '" + options_.spheres + "'");
+    b->walls = checked_count(walls.size(), "group '" + options_.walls + "'");
+    b->materials = checked_count(set.materials().size(), "materials");
+    if (b->materials == 0 && (b->spheres > 0))
+        throw Error("data set '" + set.name() + "': spheres need at least one material");
+    auto id = [](const ObjectGroup& group, const char* attribute) {
+        return group.attribute(attribute).simulation_buffer();
+    };
+    b->translation = {id(spheres, "position"), id(spheres, "position_low"), id(spheres, "velocity"),
+                      id(spheres, "force"), id(spheres, "mass")};
+    b->rotation = {id(spheres, "angular_velocity"), id(spheres, "orientation"),
+                   id(spheres, "torque"), id(spheres, "mass"), id(spheres, "radius")};
+    b->velocity = id(spheres, "velocity");
+    b->angular_velocity = id(spheres, "angular_velocity");
+    b->radius = id(spheres, "radius");
+    b->material = id(spheres, "material");
+    b->wall_point = id(walls, "point");
+    b->wall_normal = id(walls, "normal");
+    b->wall_material = id(walls, "material");
+    b->particles = {b->translation.position, b->translation.position_low, b->radius, b->spheres};
+
+    float max_radius = 0;
+    const auto& radius = spheres.attribute("radius");
+    const auto& material = spheres.attribute("material");
+    for (std::size_t i = 0; i < spheres.size(); ++i) {
+        max_radius = std::max(max_radius, radius.at<float>(i));
+        if (material.at<std::uint32_t>(i) >= b->materials)
+            throw Error("group '" + options_.spheres + "': sphere " + std::to_string(i) +
+                        " has material " + std::to_string(material.at<std::uint32_t>(i)) +
+                        " but there are " + std::to_string(b->materials) + " materials");
+    }
+    b->settings.max_radius = max_radius > 0 ? max_radius : 0.5f;
+    b->settings.skin = options_.skin_fraction * b->settings.max_radius;
+    grid_bounds(set, spheres, b->settings.max_radius, b->settings.bounds_min,
+                b->settings.bounds_max);
+    bound_ = std::move(b);
+    skin_.invalidate();  // positions or counts may have changed on the host
+    upload_pair_table();
+}
+
+void DemSimulator::upload_pair_table() {
+    auto& set = data_sets().active();
+    const auto n = bound_->materials;
+    std::vector<vp_contact_params> table(std::size_t{n} * n);
+    for (std::uint32_t a = 0; a < n; ++a) {
+        for (std::uint32_t b = 0; b < n; ++b) {
+            const auto pair = combine(material(set, a), material(set, b));
+            table[a * n + b] = {pair.stiffness, pair.normal_damping, pair.tangential_damping,
+                                pair.friction};
+        }
+    }
+    auto& buffers = context_.buffers();
+    const auto bytes = std::max<std::size_t>(table.size(), 1) * sizeof(vp_contact_params);
+    if (pair_table_ == kNoBuffer)
+        pair_table_ = buffers.create("dem pair table", bytes);
+    else if (buffers.size(pair_table_) < bytes)
+        buffers.resize(pair_table_, bytes, false);
+    buffers.write(pair_table_, std::span<const vp_contact_params>(table));
+    set.materials().clear_dirty();  // materials live on the device only as this table
+}
+
+void DemSimulator::copy_to_host() {
+    context_.finish();
+    pull_all(data_sets().active(), context_.buffers(), BufferRole::Simulation);
+}
+
+void DemSimulator::upload_changes() {
+    auto& set = data_sets().active();
+    skin_.invalidate();  // commands may have moved spheres: rebuild the lists once
+    if (rebind_) {
+        bind();  // allocates what grew, uploads everything that is dirty
+        rebind_ = false;
+    } else {
+        push_dirty(set, context_.buffers(), BufferRole::Simulation);
+        bool materials_changed = false;
+        for (const Attribute& attribute : set.materials().attributes())
+            materials_changed = materials_changed || !attribute.dirty().empty();
+        if (materials_changed)
+            upload_pair_table();
+    }
+    if (reprime_) {
+        evaluate_forces();
+        reprime_ = false;
+    }
+}
+
+// ---- hooks -----------------------------------------------------------------------------------
+
+void DemSimulator::finish_device_work() {
+    context_.finish();
+}
+void DemSimulator::before_commands() {
+    copy_to_host();
+}
+void DemSimulator::after_commands() {
+    upload_changes();
+}
+// New objects need F before the next half kick; re-evaluating all forces is the simple, correct
+// answer (existing objects see their damping with v(n) instead of v(n - 1/2) once).
+void DemSimulator::on_objects_changed(ObjectGroup&) {
+    rebind_ = reprime_ = true;
+}
+void DemSimulator::on_data_set_switched() {
+    rebind_ = reprime_ = true;
+}
+void DemSimulator::on_reset() {
+    rebind_ = reprime_ = true;
+}
+
+// ---- the control sequence (thesis §3.2) -------------------------------------------------------
+
+void DemSimulator::evaluate_forces() {
+    update_neighbour_lists();
+    reset_forces_and_torques();
+    sphere_collisions();
+    boundary_collisions();
+    gravity();
+}
+
+void DemSimulator::advance_positions_and_rotations() {
+    const float dt = data_sets().active().parameters().as<float>("dt");
+    integrator_.advance_positions(bound_->translation, bound_->spheres, dt);
+    integrator_.advance_rotations(bound_->rotation, bound_->spheres, dt);
+}
+
+void DemSimulator::update_neighbour_lists() {
+    if (!skin_.needs_rebuild(bound_->particles, bound_->settings.skin))
+        return;
+    broadphase_->build(bound_->particles, bound_->settings);
+    skin_.remember(bound_->particles);
+    ++neighbour_builds_;
+}
+
+void DemSimulator::reset_forces_and_torques() {
+    auto& buffers = context_.buffers();
+    const auto bytes = std::size_t{bound_->spheres} * sizeof(cl_float4);
+    const cl_float4 zero{};
+    buffers.fill(bound_->translation.force, &zero, sizeof(zero), 0, bytes);
+    buffers.fill(bound_->rotation.torque, &zero, sizeof(zero), 0, bytes);
+}
+
+namespace {
+vp_dem_params dem_params(const DataSet& set, std::uint32_t spheres, std::uint32_t walls,
+                         std::uint32_t materials) {
+    const auto& parameters = set.parameters();
+    vp_dem_params p{};
+    p.gravity = to_cl(parameters.as<Float3>("gravity"));
+    p.external_force = to_cl(parameters.as<Float3>("external_force"));
+    p.dt = parameters.as<float>("dt");
+    p.half_dt = 0.5f * p.dt;
+    p.sphere_count = spheres;
+    p.wall_count = walls;
+    p.material_count = materials;
+    return p;
+}
+}  // namespace
+
+void DemSimulator::sphere_collisions() {
+    auto& kernels = context_.kernels();
+    const auto& b = *bound_;
+    const auto& lists = broadphase_->lists();
+    if (b.spheres == 0)
+        return;
+    const auto params = dem_params(data_sets().active(), b.spheres, b.walls, b.materials);
+    kernels.set_arg(sphere_kernel_, 0, b.translation.position);
+    kernels.set_arg(sphere_kernel_, 1, b.translation.position_low);
+    kernels.set_arg(sphere_kernel_, 2, b.velocity);
+    kernels.set_arg(sphere_kernel_, 3, b.angular_velocity);
+    kernels.set_arg(sphere_kernel_, 4, b.radius);
+    kernels.set_arg(sphere_kernel_, 5, b.material);
+    kernels.set_arg(sphere_kernel_, 6, lists.counts);
+    kernels.set_arg(sphere_kernel_, 7, lists.neighbours);
+    kernels.set_arg(sphere_kernel_, 8, lists.capacity);
+    kernels.set_arg(sphere_kernel_, 9, pair_table_);
+    kernels.set_arg(sphere_kernel_, 10, b.translation.force);
+    kernels.set_arg(sphere_kernel_, 11, b.rotation.torque);
+    kernels.set_arg(sphere_kernel_, 12, params);
+    launch(kernels, sphere_kernel_, b.spheres);
+}
+
+void DemSimulator::boundary_collisions() {
+    auto& kernels = context_.kernels();
+    const auto& b = *bound_;
+    if (b.walls == 0 || b.spheres == 0)
+        return;
+    const auto params = dem_params(data_sets().active(), b.spheres, b.walls, b.materials);
+    kernels.set_arg(wall_kernel_, 0, b.translation.position);
+    kernels.set_arg(wall_kernel_, 1, b.translation.position_low);
+    kernels.set_arg(wall_kernel_, 2, b.velocity);
+    kernels.set_arg(wall_kernel_, 3, b.angular_velocity);
+    kernels.set_arg(wall_kernel_, 4, b.radius);
+    kernels.set_arg(wall_kernel_, 5, b.material);
+    kernels.set_arg(wall_kernel_, 6, b.wall_point);
+    kernels.set_arg(wall_kernel_, 7, b.wall_normal);
+    kernels.set_arg(wall_kernel_, 8, b.wall_material);
+    kernels.set_arg(wall_kernel_, 9, pair_table_);
+    kernels.set_arg(wall_kernel_, 10, b.translation.force);
+    kernels.set_arg(wall_kernel_, 11, b.rotation.torque);
+    kernels.set_arg(wall_kernel_, 12, params);
+    launch(kernels, wall_kernel_, b.spheres);
+}
+
+void DemSimulator::gravity() {
+    auto& kernels = context_.kernels();
+    const auto& b = *bound_;
+    const auto params = dem_params(data_sets().active(), b.spheres, b.walls, b.materials);
+    kernels.set_arg(gravity_kernel_, 0, b.translation.mass);
+    kernels.set_arg(gravity_kernel_, 1, b.translation.force);
+    kernels.set_arg(gravity_kernel_, 2, params);
+    launch(kernels, gravity_kernel_, b.spheres);
+}
+
+void DemSimulator::advance_velocities() {
+    const float dt = data_sets().active().parameters().as<float>("dt");
+    integrator_.advance_velocities(bound_->translation, bound_->spheres, dt);
+    integrator_.advance_angular_velocities(bound_->rotation, bound_->spheres, dt);
+}
+
+}  // namespace viper::dem

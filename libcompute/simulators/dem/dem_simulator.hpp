@@ -1,0 +1,106 @@
+// dem_simulator.hpp — the OpenCL DEM simulator of spheres (thesis §3.2; docs/dem.md).
+//
+// Owns its data sets (thesis §3.1) and runs the control sequence of §3.2 on the device:
+//
+//   "advance positions and rotations"   integrators: v += dt/2 F/m, x += dt v; w, q likewise
+//   "update neighbour lists"            the broad phase (broadphase/), canonical lists
+//   "reset forces and torques"          F = T = 0
+//   "sphere collisions"                 kernels/dem/dem.cl, per-sphere gather
+//   "boundary collisions"               walls (planes)
+//   "gravity"                           F += m g + F_ext
+//   "advance velocities"                v += dt/2 F/m, w += dt/2 T/I
+//   "copy to host"                      (not programmed by default; see copy_to_host())
+//
+// Host data and device buffers follow thesis §3.1 (data/device_sync.hpp): commands act on the
+// host attributes — the simulator copies the device state to the host before a batch of
+// commands and uploads what they changed after it — so steering works while the device holds
+// the state. Forces are evaluated once before the first step (docs/dem.md).
+//
+// CPU reference: dem_reference.hpp. Kernels: kernels/dem/dem.cl,
+// kernels/integrators/velocity_verlet.cl, kernels/broadphase/uniform_grid.cl.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "broadphase/broadphase.hpp"
+#include "broadphase/skin_tracker.hpp"
+#include "integrators/velocity_verlet.hpp"
+#include "libcompute/runtime/opencl/context.hpp"
+#include "libcompute/runtime/simulator/simulator.hpp"
+#include "libcompute/simulators/dem/dem_data.hpp"
+
+namespace viper::dem {
+
+struct DemOptions {
+    std::string broadphase = "uniform_grid";
+    std::string spheres = kSpheres;  // group names in every data set
+    std::string walls = kWalls;
+    // Verlet skin as a fraction of the largest radius: lists hold pairs within
+    // R_i + R_j + skin and are rebuilt only when some sphere moved more than skin/2.
+    float skin_fraction = 0.2f;
+    // Evaluate forces at the initial state before the first step. A restart from a checkpoint
+    // turns this off: the checkpoint holds the forces of the interrupted run.
+    bool prime_forces = true;
+};
+
+class DemSimulator final : public Simulator {
+  public:
+    DemSimulator(ComputeContext& context, DataSets data_sets, DemOptions options = {});
+    ~DemSimulator() override;
+
+    // Copies the active data set's device state into its host attributes. From the simulator
+    // thread, or while no thread runs.
+    void copy_to_host();
+
+    // Steps completed since the start of the run (a restart continues the count) and the
+    // simulated time, sum of dt over them.
+    std::uint64_t steps() const { return steps_; }
+    double time() const { return time_; }
+    void set_clock(std::uint64_t steps, double time);
+
+    const Broadphase& broadphase() const { return *broadphase_; }
+    // Neighbour-list builds so far (with a skin, far fewer than steps).
+    std::uint64_t neighbour_builds() const { return neighbour_builds_; }
+    ComputeContext& context() { return context_; }
+
+  protected:
+    void finish_device_work() override;
+    void before_commands() override;
+    void after_commands() override;
+    void on_objects_changed(ObjectGroup& group) override;
+    void on_data_set_switched() override;
+    void on_reset() override;
+
+  private:
+    struct Bound;  // device buffer ids and counts of the active data set
+    void bind();
+    void upload_changes();
+    void upload_pair_table();
+    void evaluate_forces();
+
+    void advance_positions_and_rotations();
+    void update_neighbour_lists();
+    void reset_forces_and_torques();
+    void sphere_collisions();
+    void boundary_collisions();
+    void gravity();
+    void advance_velocities();
+
+    ComputeContext& context_;
+    DemOptions options_;
+    VelocityVerlet integrator_;
+    std::unique_ptr<Broadphase> broadphase_;
+    SkinTracker skin_;
+    std::uint64_t neighbour_builds_ = 0;
+    KernelId sphere_kernel_, wall_kernel_, gravity_kernel_;
+    BufferId pair_table_ = kNoBuffer;
+    std::unique_ptr<Bound> bound_;
+    bool rebind_ = false;   // groups resized, data set switched or reset
+    bool reprime_ = false;  // forces must be evaluated again (switch, reset)
+    std::uint64_t steps_ = 0;
+    double time_ = 0;
+};
+
+}  // namespace viper::dem
