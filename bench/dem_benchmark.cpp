@@ -18,10 +18,12 @@
 namespace viper::dem {
 namespace {
 
-// k = 1e5 N/m, m = 0.524 kg (R = 0.5, ρ = 1000): t_c ≈ π √(m_eff / k) = 5.1e-3 s, dt = 1e-4
-// gives 50 steps per contact. The same numbers are in bench/peers/lammps_dem.sh.
+// R = 0.5 m, ρ = 1000 kg/m³: m = 523.6 kg, m_eff = 261.8 kg. k = 1e7 N/m keeps the weight of
+// a 64-layer column below 2% overlap; c = 2e4 N·s/m gives ζ ≈ 0.2 (e ≈ 0.5);
+// t_c ≈ π √(m_eff / k) = 1.6e-2 s, so dt = 1e-4 resolves a contact with ~160 steps.
+// The same numbers are in bench/peers/lammps_dem.sh.
 constexpr double kDt = 1e-4;
-const Material kMaterial{1000.f, 1e5f, 5.f, 5.f, 0.5f};
+const Material kMaterial{1000.f, 1e7f, 2e4f, 2e4f, 0.5f};
 
 DataSets lattice(std::size_t n, double spacing, double speed) {
     const auto side = static_cast<std::size_t>(std::ceil(std::cbrt(double(n))));
