@@ -73,7 +73,9 @@ __kernel void grid_build_neighbour_lists(__global const float4* position,
                     if (j == i) continue;
                     const float4 d = compensated_difference(hi, lo, position[j], position_low[j]);
                     const float cutoff = reach + radius[j];
-                    if (dot(d.xyz, d.xyz) >= cutoff * cutoff) continue;
+                    /* Written so a NaN distance fails too: a broken sphere never becomes
+                     * anyone's neighbour. */
+                    if (!(dot(d.xyz, d.xyz) < cutoff * cutoff)) continue;
                     /* Insert j keeping the list ascending (lists are short: O(k^2) is fine). */
                     if (count < grid.neighbour_capacity) {
                         uint at = count;

@@ -65,6 +65,7 @@ ObjectGroup& add_sphere_group(DataSet& data_set, std::string name) {
     spheres.add_attribute("radius", ElementType::Float, 0.5f, kSimViz);
     spheres.add_attribute("mass", ElementType::Float, 1.f, kSim);
     spheres.add_attribute("material", ElementType::UInt, 0u, kSimViz);
+    spheres.add_attribute("max_overlap", ElementType::Float, 0.f, kSim);
     // position/position_low form one value: lock them together.
     spheres.share_mutex({"position", "position_low"});
     return spheres;

@@ -22,6 +22,11 @@ constexpr const char* kBoundaryCollisions = "boundary collisions";
 constexpr const char* kGravity = "gravity";
 constexpr const char* kAdvanceVelocities = "advance velocities";
 constexpr const char* kCopyToHost = "copy to host";
+constexpr const char* kCheck = "check for failures";
+// Overlap (of the smaller radius) beyond which the run stops: the contact model is no longer
+// meaningful and dt is almost certainly too large (docs/dem.md, guards).
+constexpr float kMaxOverlapRatio = 0.5f;
+constexpr vp_uint kNoFailure = 0xFFFFFFFFu;
 
 // A domain bound beyond this is "unbounded": the grid then covers the spheres' bounding box.
 constexpr float kUnbounded = 1e29f;
@@ -77,7 +82,7 @@ struct DemSimulator::Bound {
     std::uint32_t materials = 0;
     TranslationBuffers translation;
     RotationBuffers rotation;
-    BufferId velocity, angular_velocity, radius, material;
+    BufferId velocity, angular_velocity, radius, material, max_overlap;
     BufferId wall_point, wall_normal, wall_material;
     ParticleBuffers particles;
     BroadphaseSettings settings;
@@ -96,6 +101,8 @@ DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptio
     sphere_kernel_ = kernels.create_kernel(program, "dem_sphere_collisions");
     wall_kernel_ = kernels.create_kernel(program, "dem_wall_collisions");
     gravity_kernel_ = kernels.create_kernel(program, "dem_gravity");
+    check_kernel_ = kernels.create_kernel(program, "dem_check");
+    check_status_ = context.buffers().create("dem check status", 3 * sizeof(vp_uint));
 
     auto& sequence = control_sequence();
     sequence.register_step(kAdvancePositions, [this] { advance_positions_and_rotations(); });
@@ -110,8 +117,9 @@ DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptio
         time_ += static_cast<double>(this->data_sets().active().parameters().as<float>("dt"));
     });
     sequence.register_step(kCopyToHost, [this] { copy_to_host(); });
+    sequence.register_step(kCheck, [this] { check_for_failures(); });
     sequence.program({kAdvancePositions, kUpdateNeighbours, kResetForces, kSphereCollisions,
-                      kBoundaryCollisions, kGravity, kAdvanceVelocities});
+                      kBoundaryCollisions, kGravity, kAdvanceVelocities, kCheck});
 
     bind();
     if (options_.prime_forces)
@@ -159,6 +167,7 @@ void DemSimulator::bind() {
     b->angular_velocity = id(spheres, "angular_velocity");
     b->radius = id(spheres, "radius");
     b->material = id(spheres, "material");
+    b->max_overlap = id(spheres, "max_overlap");
     b->wall_point = id(walls, "point");
     b->wall_normal = id(walls, "normal");
     b->wall_material = id(walls, "material");
@@ -319,7 +328,8 @@ void DemSimulator::sphere_collisions() {
     kernels.set_arg(sphere_kernel_, 9, pair_table_);
     kernels.set_arg(sphere_kernel_, 10, b.translation.force);
     kernels.set_arg(sphere_kernel_, 11, b.rotation.torque);
-    kernels.set_arg(sphere_kernel_, 12, params);
+    kernels.set_arg(sphere_kernel_, 12, b.max_overlap);
+    kernels.set_arg(sphere_kernel_, 13, params);
     launch(kernels, sphere_kernel_, b.spheres);
 }
 
@@ -341,7 +351,8 @@ void DemSimulator::boundary_collisions() {
     kernels.set_arg(wall_kernel_, 9, pair_table_);
     kernels.set_arg(wall_kernel_, 10, b.translation.force);
     kernels.set_arg(wall_kernel_, 11, b.rotation.torque);
-    kernels.set_arg(wall_kernel_, 12, params);
+    kernels.set_arg(wall_kernel_, 12, b.max_overlap);
+    kernels.set_arg(wall_kernel_, 13, params);
     launch(kernels, wall_kernel_, b.spheres);
 }
 
@@ -359,6 +370,49 @@ void DemSimulator::advance_velocities() {
     const float dt = data_sets().active().parameters().as<float>("dt");
     integrator_.advance_velocities(bound_->translation, bound_->spheres, dt);
     integrator_.advance_angular_velocities(bound_->rotation, bound_->spheres, dt);
+}
+
+void DemSimulator::check_for_failures() {
+    auto& buffers = context_.buffers();
+    auto& kernels = context_.kernels();
+    const auto& b = *bound_;
+    if (b.spheres == 0)
+        return;
+    const vp_uint reset[3] = {kNoFailure, 0, 0};
+    buffers.write(check_status_, 0, reset, sizeof(reset));
+    const auto& parameters = data_sets().active().parameters();
+    kernels.set_arg(check_kernel_, 0, b.translation.position);
+    kernels.set_arg(check_kernel_, 1, b.translation.position_low);
+    kernels.set_arg(check_kernel_, 2, b.velocity);
+    kernels.set_arg(check_kernel_, 3, b.max_overlap);
+    kernels.set_arg(check_kernel_, 4, check_status_);
+    kernels.set_arg(check_kernel_, 5, to_cl(parameters.as<Float3>("domain_min")));
+    kernels.set_arg(check_kernel_, 6, to_cl(parameters.as<Float3>("domain_max")));
+    kernels.set_arg(check_kernel_, 7, kMaxOverlapRatio);
+    kernels.set_arg(check_kernel_, 8, b.spheres);
+    launch(kernels, check_kernel_, b.spheres);
+    vp_uint status[3];
+    buffers.read(check_status_, 0, status, sizeof(status));
+    spheres_outside_ = status[2];
+    if (status[0] == kNoFailure)
+        return;
+
+    // Name the sphere and what is wrong with it, from its current device state.
+    copy_to_host();
+    const auto& spheres = data_sets().active().group(options_.spheres);
+    const auto i = status[0];
+    std::string what;
+    if (status[1] & 1u) {
+        what = "non-finite position " + spheres.attribute("position").print(i) + " or velocity " +
+               spheres.attribute("velocity").print(i);
+    } else {
+        what = "overlap of " +
+               std::to_string(spheres.attribute("max_overlap").at<float>(i) * 100.f) +
+               "% of a radius (limit " + std::to_string(kMaxOverlapRatio * 100.f) +
+               "%); dt is probably too large for the stiffness";
+    }
+    throw Error("step " + std::to_string(steps_) + ": sphere " + std::to_string(i) + " of '" +
+                options_.spheres + "': " + what);
 }
 
 }  // namespace viper::dem

@@ -9,6 +9,8 @@
 //   "boundary collisions"               walls (planes)
 //   "gravity"                           F += m g + F_ext
 //   "advance velocities"                v += dt/2 F/m, w += dt/2 T/I
+//   "check for failures"                stops with step and sphere id on NaN/Inf or an overlap
+//                                       above 50% of a radius; counts spheres outside the domain
 //   "copy to host"                      (not programmed by default; see copy_to_host())
 //
 // Host data and device buffers follow thesis §3.1 (data/device_sync.hpp): commands act on the
@@ -63,6 +65,8 @@ class DemSimulator final : public Simulator {
     const Broadphase& broadphase() const { return *broadphase_; }
     // Neighbour-list builds so far (with a skin, far fewer than steps).
     std::uint64_t neighbour_builds() const { return neighbour_builds_; }
+    // Spheres whose centre was outside [domain_min, domain_max] at the last check.
+    std::uint32_t spheres_outside_domain() const { return spheres_outside_; }
     ComputeContext& context() { return context_; }
 
   protected:
@@ -87,6 +91,7 @@ class DemSimulator final : public Simulator {
     void boundary_collisions();
     void gravity();
     void advance_velocities();
+    void check_for_failures();
 
     ComputeContext& context_;
     DemOptions options_;
@@ -94,7 +99,9 @@ class DemSimulator final : public Simulator {
     std::unique_ptr<Broadphase> broadphase_;
     SkinTracker skin_;
     std::uint64_t neighbour_builds_ = 0;
-    KernelId sphere_kernel_, wall_kernel_, gravity_kernel_;
+    KernelId sphere_kernel_, wall_kernel_, gravity_kernel_, check_kernel_;
+    BufferId check_status_ = kNoBuffer;
+    std::uint32_t spheres_outside_ = 0;
     BufferId pair_table_ = kNoBuffer;
     std::unique_ptr<Bound> bound_;
     bool rebind_ = false;   // groups resized, data set switched or reset

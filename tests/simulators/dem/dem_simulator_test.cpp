@@ -22,24 +22,27 @@ DataSets one_data_set(const StepParameters& parameters, const Material& m = {}) 
     return sets;
 }
 
-// A random gas of spheres in a box with walls (seeded), dense enough for many contacts.
+// A gas of spheres in a box with walls: a cubic lattice of spacing 1.0 with random radii in
+// [0.4, 0.5) and random velocities (seeded), so there are contacts but no initial overlaps.
 DataSets random_box(std::size_t n, double side, std::uint64_t seed) {
     StepParameters parameters;
     parameters.dt = 1e-4;
     parameters.domain_min = {0, 0, 0};
     parameters.domain_max = {side, side, side};
-    auto sets = one_data_set(parameters, {1000.f, 1e5f, 2.f, 2.f, 0.4f});
+    // k = 1e7, m_eff ~ 150 kg: a 5 m/s impact overlaps ~ v sqrt(m_eff / k) = 0.02 (5% of R).
+    auto sets = one_data_set(parameters, {1000.f, 1e7f, 2e4f, 2e4f, 0.4f});
     auto& set = sets.active();
     add_box_walls(set, {0, 0, 0}, {side, side, side});
     std::mt19937_64 random(seed);
     auto uniform = [&] { return double(random() >> 11) * 0x1.0p-53; };
+    const auto per_row = static_cast<std::size_t>(side);
     for (std::size_t i = 0; i < n; ++i) {
         Sphere s;
         s.radius = 0.4 + 0.1 * uniform();
-        for (int c = 0; c < 3; ++c) {
-            s.position[c] = 0.5 + (side - 1.0) * uniform();
-            s.velocity[c] = uniform() - 0.5;
-        }
+        s.position = {0.5 + double(i % per_row), 0.5 + double(i / per_row % per_row),
+                      0.5 + double(i / (per_row * per_row))};
+        for (int c = 0; c < 3; ++c)
+            s.velocity[c] = 10.0 * (uniform() - 0.5);
         add_sphere(set, s);
     }
     set.capture_initial();
@@ -78,9 +81,16 @@ TEST(DemSimulator, FreeFallIsExactParabola) {
 TEST(DemSimulator, TwoRunsOnOneDeviceAreBitIdentical) {
     std::vector<std::byte> first[3];
     for (int run = 0; run < 2; ++run) {
-        DemSimulator simulator(testing::test_context(), random_box(800, 8.0, 5));
-        simulator.run_iterations(50);
+        DemSimulator simulator(testing::test_context(), random_box(512, 8.0, 5));
+        simulator.run_iterations(300);  // up to 0.15 of travel: many collisions, some rebuilds
         simulator.copy_to_host();
+        const auto& overlap =
+            simulator.data_sets().active().group(kSpheres).attribute("max_overlap");
+        std::size_t touching = 0;
+        for (std::size_t i = 0; i < overlap.size(); ++i)
+            touching += overlap.at<float>(i) > 0;
+        EXPECT_GT(touching, 20u) << "too few contacts for a meaningful determinism check";
+        EXPECT_GT(simulator.neighbour_builds(), 1u);
         const char* names[3] = {"position", "velocity", "angular_velocity"};
         for (int k = 0; k < 3; ++k) {
             auto bytes = attribute_bytes(simulator, names[k]);
@@ -142,6 +152,58 @@ TEST(DemSimulator, SphereWithAMissingMaterialIsRefusedNamingIt) {
     } catch (const Error& error) {
         EXPECT_THAT(error.what(), ::testing::HasSubstr("sphere 0 has material 5"));
     }
+}
+
+TEST(DemSimulator, ExcessiveOverlapStopsNamingStepAndSphere) {
+    // Two spheres driven into each other at 100 m/s with a soft spring: the overlap passes 50%
+    // of a radius within a few steps.
+    StepParameters parameters;
+    parameters.dt = 1e-3;
+    parameters.gravity = {0, 0, 0};
+    auto sets = one_data_set(parameters, {1000.f, 1.f, 0.f, 0.f, 0.f});
+    add_sphere(sets.active(), Sphere{.position = {0, 0, 0}, .velocity = {100, 0, 0}});
+    add_sphere(sets.active(), Sphere{.position = {1.01, 0, 0}, .velocity = {-100, 0, 0}});
+    DemSimulator simulator(testing::test_context(), std::move(sets));
+    try {
+        simulator.run_iterations(100);
+        FAIL() << "expected the run to stop";
+    } catch (const Error& error) {
+        EXPECT_THAT(error.what(), ::testing::HasSubstr("sphere 0 of 'spheres'"));
+        EXPECT_THAT(error.what(), ::testing::HasSubstr("overlap of"));
+        EXPECT_THAT(error.what(), ::testing::ContainsRegex("step [0-9]+"));
+    }
+    EXPECT_LT(simulator.steps(), 10u);
+}
+
+TEST(DemSimulator, NonFiniteStateStopsNamingTheSphere) {
+    auto sets = one_data_set({});
+    add_sphere(sets.active(), Sphere{.position = {0, 0, 0}});
+    add_sphere(sets.active(), Sphere{.position = {5, 0, 0}});
+    DemSimulator simulator(testing::test_context(), std::move(sets));
+    simulator.submit(
+        commands::SetAttributeElement{kSpheres, "velocity", 1, Float3{std::nanf(""), 0, 0}});
+    try {
+        simulator.run_iterations(5);
+        FAIL() << "expected the run to stop";
+    } catch (const Error& error) {
+        EXPECT_THAT(error.what(), ::testing::HasSubstr("step 1: sphere 1"));
+        EXPECT_THAT(error.what(), ::testing::HasSubstr("non-finite"));
+    }
+}
+
+TEST(DemSimulator, SpheresLeavingTheDomainAreCountedNotDropped) {
+    StepParameters parameters;
+    parameters.gravity = {0, 0, 0};
+    parameters.domain_min = {0, 0, 0};
+    parameters.domain_max = {10, 10, 10};
+    auto sets = one_data_set(parameters);
+    add_sphere(sets.active(), Sphere{.position = {9.99, 5, 5}, .velocity = {100, 0, 0}});
+    add_sphere(sets.active(), Sphere{.position = {5, 5, 5}});
+    DemSimulator simulator(testing::test_context(), std::move(sets));
+    simulator.run_iterations(10);
+    EXPECT_EQ(simulator.spheres_outside_domain(), 1u);
+    simulator.copy_to_host();
+    EXPECT_EQ(simulator.data_sets().active().group(kSpheres).size(), 2u);
 }
 
 }  // namespace
