@@ -2,7 +2,7 @@
 # setup.sh — set up a fresh Debian 12 machine, build viper, and run it or its tests.
 #
 #   ./setup.sh run [viper arguments]   install packages, build (release), run `viper`
-#                                      (default arguments: `info`)
+#                                      (default: `run`, the embedded default scene)
 #   ./setup.sh test                    install packages, build with -Werror (ci preset) and
 #                                      with ASan+UBSan (asan preset), run every test in both
 #   ./setup.sh deps                    only install the Debian packages (as root)
@@ -63,7 +63,7 @@ case "$command" in
   run)
     install_deps
     build release
-    if [ $# -eq 0 ]; then set -- info; fi
+    if [ $# -eq 0 ]; then set -- run; fi
     exec build/release/bin/viper "$@"
     ;;
   test)

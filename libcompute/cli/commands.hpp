@@ -8,4 +8,7 @@ namespace viper::cli {
 // `viper info [--device D]`: list OpenCL platforms and devices, run the self-check kernel.
 void add_info_command(CLI::App& app);
 
+// `viper run [scene.json] --steps N --device D --out DIR --format F --every K ...`: a DEM run.
+void add_run_command(CLI::App& app);
+
 }  // namespace viper::cli

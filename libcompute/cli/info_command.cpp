@@ -29,15 +29,16 @@ void run_info(const InfoOptions& options) {
     std::cout << "\nselected device:\n" << describe(context.device()) << "\nself-check: ";
     const auto result = run_self_check(context, options.elements);
     std::cout << result.summary << "\n";
-    if (!result.passed) throw Error("the self-check failed on " + context.device().name);
+    if (!result.passed)
+        throw Error("the self-check failed on " + context.device().name);
 }
 
 }  // namespace
 
 void add_info_command(CLI::App& app) {
     auto options = std::make_shared<InfoOptions>();
-    auto* info = app.add_subcommand(
-        "info", "List OpenCL platforms and devices and run a self-check kernel");
+    auto* info =
+        app.add_subcommand("info", "List OpenCL platforms and devices and run a self-check kernel");
     info->add_option("-d,--device", options->device,
                      "Device: index, platform:device, gpu, cpu or a name substring "
                      "(default: $VIPER_DEVICE, else the first GPU, else the first CPU)");

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", "viper 0.1.0");
     app.require_subcommand(1);
     viper::cli::add_info_command(app);
+    viper::cli::add_run_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

@@ -1,0 +1,94 @@
+// frame_writer.hpp — snapshots of a DEM sphere group for ParaView, OVITO, ASE and spreadsheets.
+//
+// Formats (one file per frame, named <directory>/<scene>_<step, 8+ digits>.<ext>):
+//   vtp     VTK XML PolyData, appended raw binary (default) or ASCII, plus <scene>.pvd, a
+//           collection indexing every frame with its time so ParaView opens the series at once.
+//           Points are the sphere centres in Float64; every other attribute of the group is
+//           point data (radius, velocity, angular_velocity, material, mass, force, …); field
+//           data TimeValue and Step.
+//   lammps  LAMMPS text dump: ITEM: TIMESTEP / NUMBER OF ATOMS / BOX BOUNDS ff ff ff /
+//           ATOMS id type x y z vx vy vz radius omegax omegay omegaz (OVITO, LAMMPS tools);
+//           id = index + 1, type = material + 1.
+//   xyz     extended XYZ (OVITO, ASE): Lattice, Origin, Properties=species:S:1:pos:R:3:
+//           velo:R:3:radius:R:1:angular_velocity:R:3:mass:R:1:material:I:1, Time, Step,
+//           pbc="F F F". species is the chemical symbol of atomic number material + 1 (H, He,
+//           Li, …) because ASE accepts only element names; the material column has the index.
+//   csv     a header row, then one row per sphere: id (the index, from 0), x, y, z, then every
+//           other attribute (vectors as name_x, name_y, name_z[, name_w]).
+// Positions are the exact centres position + position_low in double (dem::centre); all numbers
+// are written in the shortest form that reads back to the same float or double.
+//
+// Every file is written to a temporary file and renamed over the target, so a crash or a full
+// disk never leaves a torn frame and never destroys an earlier one. Writers read the data set
+// without locking: call them between iterations (the simulator's control sequence) or hold the
+// attributes' locks. The box of lammps and xyz is the data set's domain_min/domain_max when
+// they are finite (|x| < 1e29), else the spheres' bounding box.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "libcompute/runtime/data/data_set.hpp"
+
+namespace viper::output {
+
+enum class Format : std::uint8_t { Vtp, LammpsDump, ExtendedXyz, Csv };
+
+std::string_view to_string(Format format);  // "vtp", "lammps", "xyz", "csv"
+std::string_view extension(Format format);  // ".vtp", ".dump", ".xyz", ".csv"
+// Accepts the names above and "vtk", "dump", "extxyz" (any case); Error listing the valid ones.
+Format format_from_string(std::string_view name);
+
+struct FrameInfo {
+    std::uint64_t step = 0;
+    double time = 0;
+};
+
+struct WriterOptions {
+    std::string group = "spheres";  // the sphere ObjectGroup to write
+    bool binary = true;             // vtp: appended raw binary (false: ASCII)
+};
+
+// ---- one file per call ----
+void write_vtp(const std::filesystem::path& path, const ObjectGroup& spheres,
+               const FrameInfo& frame, bool binary = true);
+void write_lammps_dump(const std::filesystem::path& path, const DataSet& data_set,
+                       const ObjectGroup& spheres, const FrameInfo& frame);
+void write_extended_xyz(const std::filesystem::path& path, const DataSet& data_set,
+                        const ObjectGroup& spheres, const FrameInfo& frame);
+void write_csv(const std::filesystem::path& path, const ObjectGroup& spheres);
+
+// One frame listed in a .pvd collection; `file` relative to the .pvd's folder.
+struct PvdEntry {
+    double time = 0;
+    std::string file;
+};
+void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries);
+// The entries of an existing .pvd written by write_pvd (empty when the file does not exist).
+std::vector<PvdEntry> read_pvd(const std::filesystem::path& path);
+
+// ---- series ----
+class FrameWriter {
+  public:
+    virtual ~FrameWriter() = default;
+    // Writes the configured group of `data_set` as one frame; returns the file written.
+    virtual std::filesystem::path write(const DataSet& data_set, const FrameInfo& frame) = 0;
+    virtual Format format() const = 0;
+    // <directory>/<scene>_<step>.<ext>, the step zero-padded to 8 digits (more when larger).
+    virtual std::filesystem::path frame_path(std::uint64_t step) const = 0;
+};
+
+// Creates `directory` if needed (Error naming it otherwise). `scene_name` is made safe for file
+// names (characters other than letters, digits, '-', '_' and '.' become '_'). The vtp writer
+// keeps <directory>/<scene>.pvd current after every frame; it starts from the entries of an
+// existing .pvd, so a run resumed from a checkpoint extends the series (a frame of a step
+// written again replaces the old entry).
+std::unique_ptr<FrameWriter> make_writer(Format format, const std::filesystem::path& directory,
+                                         std::string_view scene_name,
+                                         const WriterOptions& options = {});
+
+}  // namespace viper::output
