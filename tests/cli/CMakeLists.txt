@@ -15,3 +15,23 @@ add_test(NAME cli.unknown_device_lists_the_devices COMMAND viper info --device n
 set_tests_properties(cli.unknown_device_lists_the_devices PROPERTIES
   ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "device selector 'no-such-device'.*Devices:")
+
+# `viper run` on the embedded default scene: progress, summary.
+add_test(NAME cli.run_default_scene COMMAND viper run --steps 20)
+set_tests_properties(cli.run_default_scene PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "summary after step 20.*kinetic energy.*max overlap.*max velocity")
+
+# A bad scene is refused naming the file, the JSON path and the reason.
+add_test(NAME cli.run_bad_scene_names_the_field
+         COMMAND viper run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scene.json --steps 1)
+set_tests_properties(cli.run_bad_scene_names_the_field PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_scene.json: datasets\\[0\\]\\.groups\\[0\\]\\.radius: must be > 0")
+
+# Frames in every format, and a restart from a checkpoint that continues bit-identically.
+add_test(NAME cli.run_frames_and_restart_bit_identically
+         COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper>
+                 -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/small_scene.json
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/restart
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.cmake)
+set_tests_properties(cli.run_frames_and_restart_bit_identically PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}")

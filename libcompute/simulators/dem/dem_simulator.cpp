@@ -150,6 +150,14 @@ void DemSimulator::bind() {
 
     auto& spheres = set.group(options_.spheres);
     auto& walls = set.group(options_.walls);
+    // One sphere group is simulated; spheres elsewhere would silently stand still.
+    for (const ObjectGroup& group : set.groups()) {
+        if (group.type() == ObjectType::Sphere && group.name() != options_.spheres &&
+            group.size() > 0)
+            throw Error("data set '" + set.name() + "': sphere group '" + group.name() +
+                        "' would not be simulated: the DEM simulator moves the group '" +
+                        options_.spheres + "' only (put all spheres there)");
+    }
     auto b = std::make_unique<Bound>();
     b->spheres = checked_count(spheres.size(), "group '" + options_.spheres + "'");
     b->walls = checked_count(walls.size(), "group '" + options_.walls + "'");
