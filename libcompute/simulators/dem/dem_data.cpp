@@ -30,7 +30,9 @@ PairParameters combine(const Material& a, const Material& b) {
 }
 
 std::array<float, 2> split(double value) {
-    const auto hi = static_cast<float>(value);
+    // volatile: GCC 12 -O3 was seen to fold value - double(float(value)) to 0 when this is
+    // inlined next to its twin (DemData.AddSphereKeepsTheLowPart guards it).
+    const volatile float hi = static_cast<float>(value);
     return {hi, static_cast<float>(value - static_cast<double>(hi))};
 }
 
