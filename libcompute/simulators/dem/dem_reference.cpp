@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 #include <string>
 #include <type_traits>
 
@@ -192,45 +193,65 @@ void half_kick(ReferenceSystem<Real>& s) {
 
 // ---- load / store ----
 
+// The sphere attributes of docs/dem.md as typed spans: const for loading, mutable for storing.
+template <class Group>
+struct SphereColumns {
+    template <class T>
+    using Span = std::conditional_t<std::is_const_v<Group>, std::span<const T>, std::span<T>>;
+    template <class T>
+    static Span<T> column(Group& spheres, const char* name) {
+        return spheres.attribute(name).template values<T>();
+    }
+    explicit SphereColumns(Group& spheres)
+        : hi(column<Float3>(spheres, "position")),
+          lo(column<Float3>(spheres, "position_low")),
+          velocity(column<Float3>(spheres, "velocity")),
+          angular(column<Float3>(spheres, "angular_velocity")),
+          orientation(column<Quaternion>(spheres, "orientation")),
+          force(column<Float3>(spheres, "force")),
+          torque(column<Float3>(spheres, "torque")),
+          radius(column<float>(spheres, "radius")),
+          mass(column<float>(spheres, "mass")),
+          sphere_material(column<std::uint32_t>(spheres, "material")) {}
+    Span<Float3> hi, lo, velocity, angular;
+    Span<Quaternion> orientation;
+    Span<Float3> force, torque;
+    Span<float> radius, mass;
+    Span<std::uint32_t> sphere_material;
+};
+
 template <class Real>
 ReferenceSystem<Real> load_reference(const DataSet& data_set, std::string_view spheres_name,
                                      std::string_view walls_name) {
     ReferenceSystem<Real> s;
     const ObjectGroup& spheres = data_set.group(spheres_name);  // Error lists the groups
-    const auto hi = spheres.attribute("position").values<Float3>();
-    const auto lo = spheres.attribute("position_low").values<Float3>();
-    const auto velocity = spheres.attribute("velocity").values<Float3>();
-    const auto angular = spheres.attribute("angular_velocity").values<Float3>();
-    const auto orientation = spheres.attribute("orientation").values<Quaternion>();
-    const auto force = spheres.attribute("force").values<Float3>();
-    const auto torque = spheres.attribute("torque").values<Float3>();
-    const auto radius = spheres.attribute("radius").values<float>();
-    const auto mass = spheres.attribute("mass").values<float>();
-    const auto sphere_material = spheres.attribute("material").values<std::uint32_t>();
+    const SphereColumns<const ObjectGroup> columns(spheres);
     const std::size_t n = spheres.size();
     const std::size_t materials = data_set.materials().size();
     for (std::size_t i = 0; i < n; ++i) {
         if constexpr (std::is_same_v<Real, float>) {
-            s.position.push_back(to_vec<Real>(hi[i]));
-            s.position_low.push_back(to_vec<Real>(lo[i]));
+            s.position.push_back(to_vec<Real>(columns.hi[i]));
+            s.position_low.push_back(to_vec<Real>(columns.lo[i]));
         } else {
-            s.position.push_back(to_vec<double>(hi[i]) + to_vec<double>(lo[i]));  // exact
+            s.position.push_back(to_vec<double>(columns.hi[i]) +
+                                 to_vec<double>(columns.lo[i]));  // exact
             s.position_low.push_back(Vec3<Real>::Zero());
         }
-        s.velocity.push_back(to_vec<Real>(velocity[i]));
-        s.angular_velocity.push_back(to_vec<Real>(angular[i]));
-        const Quaternion& q = orientation[i];
+        s.velocity.push_back(to_vec<Real>(columns.velocity[i]));
+        s.angular_velocity.push_back(to_vec<Real>(columns.angular[i]));
+        const Quaternion& q = columns.orientation[i];
         s.orientation.emplace_back(static_cast<Real>(q.w), static_cast<Real>(q.x),
                                    static_cast<Real>(q.y), static_cast<Real>(q.z));
-        s.force.push_back(to_vec<Real>(force[i]));
-        s.torque.push_back(to_vec<Real>(torque[i]));
-        s.radius.push_back(static_cast<Real>(radius[i]));
-        s.mass.push_back(static_cast<Real>(mass[i]));
-        if (sphere_material[i] >= materials)
+        s.force.push_back(to_vec<Real>(columns.force[i]));
+        s.torque.push_back(to_vec<Real>(columns.torque[i]));
+        s.radius.push_back(static_cast<Real>(columns.radius[i]));
+        s.mass.push_back(static_cast<Real>(columns.mass[i]));
+        if (columns.sphere_material[i] >= materials)
             throw Error("DEM reference: group '" + std::string(spheres_name) + "': sphere " +
-                        std::to_string(i) + " has material " + std::to_string(sphere_material[i]) +
-                        " of " + std::to_string(materials));
-        s.material.push_back(sphere_material[i]);
+                        std::to_string(i) + " has material " +
+                        std::to_string(columns.sphere_material[i]) + " of " +
+                        std::to_string(materials));
+        s.material.push_back(columns.sphere_material[i]);
     }
 
     const ObjectGroup& walls = data_set.group(walls_name);
@@ -275,36 +296,27 @@ void store_reference(const ReferenceSystem<Real>& s, DataSet& data_set,
                     "' (" + std::to_string(walls.size()) + " walls) from a system of " +
                     std::to_string(s.size()) + " spheres and " + std::to_string(s.wall_count()) +
                     " walls");
-    const auto hi = spheres.attribute("position").values<Float3>();
-    const auto lo = spheres.attribute("position_low").values<Float3>();
-    const auto velocity = spheres.attribute("velocity").values<Float3>();
-    const auto angular = spheres.attribute("angular_velocity").values<Float3>();
-    const auto orientation = spheres.attribute("orientation").values<Quaternion>();
-    const auto force = spheres.attribute("force").values<Float3>();
-    const auto torque = spheres.attribute("torque").values<Float3>();
-    const auto radius = spheres.attribute("radius").values<float>();
-    const auto mass = spheres.attribute("mass").values<float>();
-    const auto sphere_material = spheres.attribute("material").values<std::uint32_t>();
+    SphereColumns<ObjectGroup> columns(spheres);
     for (std::size_t i = 0; i < s.size(); ++i) {
         if constexpr (std::is_same_v<Real, float>) {
-            hi[i] = to_float3<Real>(s.position[i]);
-            lo[i] = to_float3<Real>(s.position_low[i]);
+            columns.hi[i] = to_float3<Real>(s.position[i]);
+            columns.lo[i] = to_float3<Real>(s.position_low[i]);
         } else {
             const auto x = split(s.position[i].x()), y = split(s.position[i].y()),
                        z = split(s.position[i].z());
-            hi[i] = Float3{x[0], y[0], z[0]};
-            lo[i] = Float3{x[1], y[1], z[1]};
+            columns.hi[i] = Float3{x[0], y[0], z[0]};
+            columns.lo[i] = Float3{x[1], y[1], z[1]};
         }
-        velocity[i] = to_float3<Real>(s.velocity[i]);
-        angular[i] = to_float3<Real>(s.angular_velocity[i]);
+        columns.velocity[i] = to_float3<Real>(s.velocity[i]);
+        columns.angular[i] = to_float3<Real>(s.angular_velocity[i]);
         const auto& q = s.orientation[i];
-        orientation[i] = Quaternion{static_cast<float>(q.x()), static_cast<float>(q.y()),
-                                    static_cast<float>(q.z()), static_cast<float>(q.w())};
-        force[i] = to_float3<Real>(s.force[i]);
-        torque[i] = to_float3<Real>(s.torque[i]);
-        radius[i] = static_cast<float>(s.radius[i]);
-        mass[i] = static_cast<float>(s.mass[i]);
-        sphere_material[i] = s.material[i];
+        columns.orientation[i] = Quaternion{static_cast<float>(q.x()), static_cast<float>(q.y()),
+                                            static_cast<float>(q.z()), static_cast<float>(q.w())};
+        columns.force[i] = to_float3<Real>(s.force[i]);
+        columns.torque[i] = to_float3<Real>(s.torque[i]);
+        columns.radius[i] = static_cast<float>(s.radius[i]);
+        columns.mass[i] = static_cast<float>(s.mass[i]);
+        columns.sphere_material[i] = s.material[i];
     }
     const auto point = walls.attribute("point").values<Float3>();
     const auto normal = walls.attribute("normal").values<Float3>();
