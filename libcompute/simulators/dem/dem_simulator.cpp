@@ -317,50 +317,47 @@ vp_dem_params dem_params(const DataSet& set, std::uint32_t spheres, std::uint32_
 }
 }  // namespace
 
-void DemSimulator::sphere_collisions() {
+// Both contact kernels take the sphere state first and the pair table, force, torque,
+// max_overlap and parameters last (kernels/dem/dem.cl); `first_tail` is where the tail begins.
+void DemSimulator::set_contact_args(KernelId kernel, unsigned first_tail) {
     auto& kernels = context_.kernels();
     const auto& b = *bound_;
-    const auto& lists = broadphase_->lists();
+    kernels.set_arg(kernel, 0, b.translation.position);
+    kernels.set_arg(kernel, 1, b.translation.position_low);
+    kernels.set_arg(kernel, 2, b.velocity);
+    kernels.set_arg(kernel, 3, b.angular_velocity);
+    kernels.set_arg(kernel, 4, b.radius);
+    kernels.set_arg(kernel, 5, b.material);
+    kernels.set_arg(kernel, first_tail, pair_table_);
+    kernels.set_arg(kernel, first_tail + 1, b.translation.force);
+    kernels.set_arg(kernel, first_tail + 2, b.rotation.torque);
+    kernels.set_arg(kernel, first_tail + 3, b.max_overlap);
+    kernels.set_arg(kernel, first_tail + 4,
+                    dem_params(data_sets().active(), b.spheres, b.walls, b.materials));
+}
+
+void DemSimulator::sphere_collisions() {
+    const auto& b = *bound_;
     if (b.spheres == 0)
         return;
-    const auto params = dem_params(data_sets().active(), b.spheres, b.walls, b.materials);
-    kernels.set_arg(sphere_kernel_, 0, b.translation.position);
-    kernels.set_arg(sphere_kernel_, 1, b.translation.position_low);
-    kernels.set_arg(sphere_kernel_, 2, b.velocity);
-    kernels.set_arg(sphere_kernel_, 3, b.angular_velocity);
-    kernels.set_arg(sphere_kernel_, 4, b.radius);
-    kernels.set_arg(sphere_kernel_, 5, b.material);
+    auto& kernels = context_.kernels();
+    const auto& lists = broadphase_->lists();
+    set_contact_args(sphere_kernel_, 9);
     kernels.set_arg(sphere_kernel_, 6, lists.counts);
     kernels.set_arg(sphere_kernel_, 7, lists.neighbours);
     kernels.set_arg(sphere_kernel_, 8, lists.capacity);
-    kernels.set_arg(sphere_kernel_, 9, pair_table_);
-    kernels.set_arg(sphere_kernel_, 10, b.translation.force);
-    kernels.set_arg(sphere_kernel_, 11, b.rotation.torque);
-    kernels.set_arg(sphere_kernel_, 12, b.max_overlap);
-    kernels.set_arg(sphere_kernel_, 13, params);
     launch(kernels, sphere_kernel_, b.spheres);
 }
 
 void DemSimulator::boundary_collisions() {
-    auto& kernels = context_.kernels();
     const auto& b = *bound_;
     if (b.walls == 0 || b.spheres == 0)
         return;
-    const auto params = dem_params(data_sets().active(), b.spheres, b.walls, b.materials);
-    kernels.set_arg(wall_kernel_, 0, b.translation.position);
-    kernels.set_arg(wall_kernel_, 1, b.translation.position_low);
-    kernels.set_arg(wall_kernel_, 2, b.velocity);
-    kernels.set_arg(wall_kernel_, 3, b.angular_velocity);
-    kernels.set_arg(wall_kernel_, 4, b.radius);
-    kernels.set_arg(wall_kernel_, 5, b.material);
+    auto& kernels = context_.kernels();
+    set_contact_args(wall_kernel_, 9);
     kernels.set_arg(wall_kernel_, 6, b.wall_point);
     kernels.set_arg(wall_kernel_, 7, b.wall_normal);
     kernels.set_arg(wall_kernel_, 8, b.wall_material);
-    kernels.set_arg(wall_kernel_, 9, pair_table_);
-    kernels.set_arg(wall_kernel_, 10, b.translation.force);
-    kernels.set_arg(wall_kernel_, 11, b.rotation.torque);
-    kernels.set_arg(wall_kernel_, 12, b.max_overlap);
-    kernels.set_arg(wall_kernel_, 13, params);
     launch(kernels, wall_kernel_, b.spheres);
 }
 

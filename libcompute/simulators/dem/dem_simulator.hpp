@@ -87,6 +87,7 @@ class DemSimulator final : public Simulator {
     void advance_positions_and_rotations();
     void update_neighbour_lists();
     void reset_forces_and_torques();
+    void set_contact_args(KernelId kernel, unsigned first_tail);
     void sphere_collisions();
     void boundary_collisions();
     void gravity();
