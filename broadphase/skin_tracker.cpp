@@ -29,8 +29,7 @@ bool SkinTracker::needs_rebuild(const ParticleBuffers& particles, float skin) {
         return false;
     auto& buffers = context_.buffers();
     auto& kernels = context_.kernels();
-    const vp_uint zero = 0;
-    buffers.write(flag_, 0, &zero, sizeof(zero));
+    buffers.fill(flag_, vp_uint{0});  // enqueued: no wait before the kernel
     kernels.set_arg(check_, 0, particles.position);
     kernels.set_arg(check_, 1, particles.position_low);
     kernels.set_arg(check_, 2, built_position_);

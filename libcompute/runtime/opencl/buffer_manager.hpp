@@ -2,8 +2,10 @@
 //
 // Create, resize and destroy buffers by id with a debug name; typed and raw read, write, copy,
 // fill and map; byte accounting of what is allocated and what was transferred. All transfers
-// are blocking on the context's in-order queue, so host memory may be reused on return.
-// Allocation failures name the buffer, the requested size and the device limits.
+// (reads and writes) are blocking on the context's in-order queue, so host memory may be
+// reused on return.
+// Allocation failures name the buffer, the requested size and the device limits. Fills are
+// enqueued without waiting (later commands on the in-order queue see them).
 #pragma once
 
 #include <cstddef>

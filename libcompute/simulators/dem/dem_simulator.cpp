@@ -383,8 +383,9 @@ void DemSimulator::check_for_failures() {
     const auto& b = *bound_;
     if (b.spheres == 0)
         return;
-    const vp_uint reset[3] = {kNoFailure, 0, 0};
-    buffers.write(check_status_, 0, reset, sizeof(reset));
+    const vp_uint no_failure = kNoFailure, zero = 0;  // enqueued fills: no wait before the kernel
+    buffers.fill(check_status_, &no_failure, sizeof(vp_uint), 0, sizeof(vp_uint));
+    buffers.fill(check_status_, &zero, sizeof(vp_uint), sizeof(vp_uint), 2 * sizeof(vp_uint));
     const auto& parameters = data_sets().active().parameters();
     kernels.set_arg(check_kernel_, 0, b.translation.position);
     kernels.set_arg(check_kernel_, 1, b.translation.position_low);
