@@ -23,6 +23,7 @@ constexpr const char* kGravity = "gravity";
 constexpr const char* kAdvanceVelocities = "advance velocities";
 constexpr const char* kCopyToHost = "copy to host";
 constexpr const char* kCheck = "check for failures";
+constexpr const char* kForces = "forces";  // reset + sphere + boundary collisions + gravity
 // Overlap (of the smaller radius) beyond which the run stops: the contact model is no longer
 // meaningful and dt is almost certainly too large (docs/dem.md, guards).
 constexpr float kMaxOverlapRatio = 0.5f;
@@ -102,6 +103,7 @@ DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptio
     wall_kernel_ = kernels.create_kernel(program, "dem_wall_collisions");
     gravity_kernel_ = kernels.create_kernel(program, "dem_gravity");
     check_kernel_ = kernels.create_kernel(program, "dem_check");
+    forces_kernel_ = kernels.create_kernel(program, "dem_forces");
     check_status_ = context.buffers().create("dem check status", 3 * sizeof(vp_uint));
 
     auto& sequence = control_sequence();
@@ -118,8 +120,8 @@ DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptio
     });
     sequence.register_step(kCopyToHost, [this] { copy_to_host(); });
     sequence.register_step(kCheck, [this] { check_for_failures(); });
-    sequence.program({kAdvancePositions, kUpdateNeighbours, kResetForces, kSphereCollisions,
-                      kBoundaryCollisions, kGravity, kAdvanceVelocities, kCheck});
+    sequence.register_step(kForces, [this] { forces(); });
+    sequence.program(thesis_program());
 
     bind();
     if (options_.prime_forces)
@@ -133,6 +135,15 @@ DemSimulator::~DemSimulator() {
     release_device_buffers(data_sets(), buffers, BufferRole::Simulation);
     if (pair_table_ != kNoBuffer)
         buffers.destroy(pair_table_);
+}
+
+std::vector<std::string> DemSimulator::thesis_program() {
+    return {kAdvancePositions,   kUpdateNeighbours, kResetForces,       kSphereCollisions,
+            kBoundaryCollisions, kGravity,          kAdvanceVelocities, kCheck};
+}
+
+std::vector<std::string> DemSimulator::fused_program() {
+    return {kAdvancePositions, kUpdateNeighbours, kForces, kAdvanceVelocities, kCheck};
 }
 
 void DemSimulator::set_clock(std::uint64_t steps, double time) {
@@ -273,10 +284,7 @@ void DemSimulator::on_reset() {
 
 void DemSimulator::evaluate_forces() {
     update_neighbour_lists();
-    reset_forces_and_torques();
-    sphere_collisions();
-    boundary_collisions();
-    gravity();
+    forces();
 }
 
 void DemSimulator::advance_positions_and_rotations() {
@@ -359,6 +367,23 @@ void DemSimulator::boundary_collisions() {
     kernels.set_arg(wall_kernel_, 7, b.wall_normal);
     kernels.set_arg(wall_kernel_, 8, b.wall_material);
     launch(kernels, wall_kernel_, b.spheres);
+}
+
+void DemSimulator::forces() {
+    const auto& b = *bound_;
+    if (b.spheres == 0)
+        return;
+    auto& kernels = context_.kernels();
+    const auto& lists = broadphase_->lists();
+    set_contact_args(forces_kernel_, 13);
+    kernels.set_arg(forces_kernel_, 6, lists.counts);
+    kernels.set_arg(forces_kernel_, 7, lists.neighbours);
+    kernels.set_arg(forces_kernel_, 8, lists.capacity);
+    kernels.set_arg(forces_kernel_, 9, b.wall_point);
+    kernels.set_arg(forces_kernel_, 10, b.wall_normal);
+    kernels.set_arg(forces_kernel_, 11, b.wall_material);
+    kernels.set_arg(forces_kernel_, 12, b.translation.mass);
+    launch(kernels, forces_kernel_, b.spheres);
 }
 
 void DemSimulator::gravity() {

@@ -9,6 +9,7 @@
 //   "boundary collisions"               walls (planes)
 //   "gravity"                           F += m g + F_ext
 //   "advance velocities"                v += dt/2 F/m, w += dt/2 T/I
+//   "forces"                            the four force steps above in one kernel, same bits
 //   "check for failures"                stops with step and sphere id on NaN/Inf or an overlap
 //                                       above 50% of a radius; counts spheres outside the domain
 //   "copy to host"                      (not programmed by default; see copy_to_host())
@@ -18,6 +19,11 @@
 // commands and uploads what they changed after it — so steering works while the device holds
 // the state. Forces are evaluated once before the first step (docs/dem.md).
 //
+// thesis_program() is the sequence exactly as §3.2 lists it, and what a simulator runs unless
+// reprogrammed; fused_program() runs "forces" in place of the four force steps (fewer launches
+// and memory passes — on PoCL it measured ~8% slower at 64k spheres, docs/benchmarks.md, so it
+// is not the default). Both give identical bits (tests/simulators/dem/dem_simulator_test.cpp).
+//
 // CPU reference: dem_reference.hpp. Kernels: kernels/dem/dem.cl,
 // kernels/integrators/velocity_verlet.cl, kernels/broadphase/uniform_grid.cl.
 #pragma once
@@ -25,6 +31,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "broadphase/broadphase.hpp"
 #include "broadphase/skin_tracker.hpp"
@@ -51,6 +58,10 @@ class DemSimulator final : public Simulator {
   public:
     DemSimulator(ComputeContext& context, DataSets data_sets, DemOptions options = {});
     ~DemSimulator() override;
+
+    // The control sequences (names of registered steps) this simulator can run.
+    static std::vector<std::string> fused_program();
+    static std::vector<std::string> thesis_program();
 
     // Copies the active data set's device state into its host attributes. From the simulator
     // thread, or while no thread runs.
@@ -91,6 +102,7 @@ class DemSimulator final : public Simulator {
     void sphere_collisions();
     void boundary_collisions();
     void gravity();
+    void forces();
     void advance_velocities();
     void check_for_failures();
 
@@ -100,7 +112,7 @@ class DemSimulator final : public Simulator {
     std::unique_ptr<Broadphase> broadphase_;
     SkinTracker skin_;
     std::uint64_t neighbour_builds_ = 0;
-    KernelId sphere_kernel_, wall_kernel_, gravity_kernel_, check_kernel_;
+    KernelId sphere_kernel_, wall_kernel_, gravity_kernel_, check_kernel_, forces_kernel_;
     BufferId check_status_ = kNoBuffer;
     std::uint32_t spheres_outside_ = 0;
     BufferId pair_table_ = kNoBuffer;

@@ -102,6 +102,25 @@ TEST(DemSimulator, TwoRunsOnOneDeviceAreBitIdentical) {
     }
 }
 
+TEST(DemSimulator, FusedForcesGiveTheSameBitsAsTheThesisSequence) {
+    std::vector<std::byte> fused[4];
+    const char* names[4] = {"position", "velocity", "angular_velocity", "torque"};
+    for (const bool thesis : {false, true}) {
+        DemSimulator simulator(testing::test_context(), random_box(512, 8.0, 5));
+        simulator.control_sequence().program(thesis ? DemSimulator::thesis_program()
+                                                    : DemSimulator::fused_program());
+        simulator.run_iterations(100);
+        simulator.copy_to_host();
+        for (int k = 0; k < 4; ++k) {
+            auto bytes = attribute_bytes(simulator, names[k]);
+            if (!thesis)
+                fused[k] = std::move(bytes);
+            else
+                EXPECT_TRUE(bytes == fused[k]) << names[k] << " differs between the programs";
+        }
+    }
+}
+
 TEST(DemSimulator, CommandsSteerTheDeviceState) {
     // Double every velocity with a command between iterations: the device continues from the
     // modified host values (copied down before, uploaded after the batch).
