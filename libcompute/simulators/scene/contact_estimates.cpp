@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/dem/dem_analytic.hpp"
 
 namespace viper::scene {
 
@@ -16,14 +17,16 @@ ContactEstimate estimate_contact(double k, double c, double m_eff) {
     ContactEstimate e;
     e.omega_0 = std::sqrt(k / m_eff);
     e.zeta = c / (2 * m_eff) / e.omega_0;
-    if (e.zeta >= 1) {
+    if (e.zeta >= 1) {  // overdamped: no rebound (dem_analytic covers underdamped contacts only)
         e.contact_time = std::numeric_limits<double>::infinity();
         return e;
     }
-    const double root = std::sqrt(1 - e.zeta * e.zeta);
-    e.omega_d = e.omega_0 * root;
-    e.contact_time = std::numbers::pi / e.omega_d;
-    e.restitution = std::exp(-std::numbers::pi * e.zeta / root);
+    // The oscillator and the unclamped solution of the DEM's analytic checks (dem_analytic.hpp).
+    const auto oscillator = dem::contact_oscillator(k, c, m_eff);
+    const auto collision = dem::unclamped_collision(oscillator);
+    e.omega_d = oscillator.omega_d;
+    e.contact_time = collision.duration;
+    e.restitution = collision.restitution;
     return e;
 }
 
@@ -39,7 +42,7 @@ double damping_for_restitution(double k, double restitution, double m_eff) {
     }
     const double log_e = std::log(restitution);
     const double zeta = -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
-    return 2 * zeta * std::sqrt(k * m_eff);
+    return dem::damping_for_ratio(k, m_eff, zeta);
 }
 
 }  // namespace viper::scene
