@@ -14,7 +14,8 @@ inline float4 quaternion_multiply(float4 a, float4 b) {
  * never accumulates into a non-unit quaternion (docs/dem.md, step 1). */
 inline float4 quaternion_integrate(float4 q, float4 omega, float dt) {
     const float rate = length(omega.xyz);
-    if (rate == 0.0f) return q;
+    if (rate == 0.0f)
+        return q;
     const float half_angle = 0.5f * rate * dt;
     const float3 axis = omega.xyz / rate;
     const float4 dq = (float4)(sin(half_angle) * axis, cos(half_angle));

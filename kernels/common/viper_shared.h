@@ -55,16 +55,16 @@ typedef struct vp_self_check_params {
  * are clamped into its border cells, which keeps the 27-cell search complete. Each cell holds at
  * most cell_capacity entries; overflow is detected and the host rebuilds with more room. */
 typedef struct vp_grid_params {
-    vp_float4 origin;       /* xyz: lower corner of cell (0, 0, 0) */
-    vp_float cell_size;     /* side of a cell */
+    vp_float4 origin;   /* xyz: lower corner of cell (0, 0, 0) */
+    vp_float cell_size; /* side of a cell */
     vp_float inverse_cell_size;
     vp_uint cells_x;
     vp_uint cells_y;
     vp_uint cells_z;
-    vp_uint cell_capacity;  /* entries per cell */
+    vp_uint cell_capacity; /* entries per cell */
     vp_uint particle_count;
     vp_uint neighbour_capacity; /* entries per particle neighbour list */
-    vp_float skin;          /* added to R_i + R_j in the neighbour-list cutoff */
+    vp_float skin;              /* added to R_i + R_j in the neighbour-list cutoff */
     vp_uint pad0;
     vp_uint pad1;
     vp_uint pad2;
@@ -96,7 +96,7 @@ typedef struct vp_dem_params {
     vp_float half_dt;
     vp_uint sphere_count;
     vp_uint wall_count;
-    vp_uint material_count;   /* the pair table is material_count x material_count */
+    vp_uint material_count; /* the pair table is material_count x material_count */
     vp_uint pad0;
     vp_uint pad1;
     vp_uint pad2;

@@ -26,12 +26,13 @@ int main() {
 
         constexpr unsigned count = 1000;
         std::vector<float> values(count);
-        for (unsigned i = 0; i < count; ++i) values[i] = 0.5f * static_cast<float>(i);
+        for (unsigned i = 0; i < count; ++i)
+            values[i] = 0.5f * static_cast<float>(i);
         const auto id = buffers.create("values", count * sizeof(float));
         buffers.write(id, std::span<const float>(values));
 
-        const auto kernel =
-            kernels.create_kernel(kernels.build_program_from_source("square.cl", kSource), "square");
+        const auto kernel = kernels.create_kernel(
+            kernels.build_program_from_source("square.cl", kSource), "square");
         kernels.set_arg(kernel, 0, id);
         kernels.set_arg(kernel, 1, count);
         kernels.enqueue(kernel, viper::round_up(count, 64), 64);

@@ -22,7 +22,8 @@ bool layout_matches(ComputeContext& context, ProgramId program) {
     auto& kernels = context.kernels();
     auto& buffers = context.buffers();
     const auto kernel = kernels.create_kernel(program, "shared_layout");
-    const auto out = buffers.create("self-check layout", kSharedLayout.size() * sizeof(std::uint32_t));
+    const auto out =
+        buffers.create("self-check layout", kSharedLayout.size() * sizeof(std::uint32_t));
     kernels.set_arg(kernel, 0, out);
     kernels.enqueue(kernel, 1);
     const auto layout = buffers.read_all<std::uint32_t>(out);
@@ -87,7 +88,8 @@ SelfCheckResult run_self_check(ComputeContext& context, std::size_t count) {
         for (std::size_t i = g * VP_SELF_CHECK_LOCAL_SIZE;
              i < std::min(count, (g + 1) * VP_SELF_CHECK_LOCAL_SIZE); ++i)
             expected += 2.0 * x[i].s[0] + 1.0;
-        if (sums[g] != static_cast<float>(expected)) ++result.mismatches;
+        if (sums[g] != static_cast<float>(expected))
+            ++result.mismatches;
     }
     result.layout_matches = layout_matches(context, program);
     result.passed = result.mismatches == 0 && result.layout_matches;

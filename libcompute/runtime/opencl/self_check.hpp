@@ -15,7 +15,7 @@ namespace viper {
 struct SelfCheckResult {
     bool passed = false;
     std::size_t elements = 0;
-    std::size_t mismatches = 0;  // elements or group sums that differ from the CPU
+    std::size_t mismatches = 0;   // elements or group sums that differ from the CPU
     bool layout_matches = false;  // viper_shared.h structs: device layout == host layout
     double build_ms = 0;          // program build (or cache hit)
     double kernel_ms = 0;         // one launch, wall clock including the read-back

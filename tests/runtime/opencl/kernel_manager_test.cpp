@@ -39,7 +39,8 @@ TEST(KernelManager, RunsAKernelWithBufferScalarAndLocalArguments) {
     constexpr std::size_t n = 256;
     constexpr std::size_t local = 32;
     std::vector<std::int32_t> in(n);
-    for (std::size_t i = 0; i < n; ++i) in[i] = static_cast<std::int32_t>(i);
+    for (std::size_t i = 0; i < n; ++i)
+        in[i] = static_cast<std::int32_t>(i);
     const auto in_id = buffers.create("reverse-in", n * sizeof(std::int32_t));
     const auto out_id = buffers.create("reverse-out", n * sizeof(std::int32_t));
     buffers.write(in_id, std::span<const std::int32_t>(in));
