@@ -108,18 +108,23 @@ Collision collide(DataSet data_set, int steps_before_touch, double touch_fractio
     return o;
 }
 
-class KernelHeadOnCollision : public ::testing::TestWithParam<Placement> {};
-
-TEST_P(KernelHeadOnCollision, MatchesTheClampedSolutionWithinTwoPerMille) {
+// Unequal spheres (m_eff = 2/3 kg), ζ = 0.05.
+Collision head_on(const Placement& placement, int steps_per_contact) {
     scenarios::HeadOnOptions o;
-    o.offset = GetParam().offset;
-    o.axis = GetParam().direction;
+    o.offset = placement.offset;
+    o.axis = placement.direction;
     o.radius_1 = 0.4;
     o.mass_1 = 2;
     o.zeta = 0.05;
-    o.steps_per_contact = 50;
-    const auto c = collide(scenarios::head_on_collision(o), o.steps_before_touch, o.touch_fraction,
-                           o.steps_per_contact, false);
+    o.steps_per_contact = steps_per_contact;
+    return collide(scenarios::head_on_collision(o), o.steps_before_touch, o.touch_fraction,
+                   o.steps_per_contact, false);
+}
+
+class KernelHeadOnCollision : public ::testing::TestWithParam<Placement> {};
+
+TEST_P(KernelHeadOnCollision, MatchesTheClampedSolutionWithinTwoPerMille) {
+    const auto c = head_on(GetParam(), 50);
     EXPECT_GT(c.final_gap, 0);
     EXPECT_LT(std::abs(c.restitution / c.expected.restitution - 1), 2e-3);
     EXPECT_LT(std::abs(c.duration / c.expected.duration - 1), 2e-3);
@@ -132,14 +137,7 @@ TEST_P(KernelHeadOnCollision, ErrorShrinksWithTheTimeStep) {
     // First order (the half-step damper): each halving of dt about halves the error.
     double previous_e = 1, previous_t = 1;
     for (const int steps : {50, 100, 200}) {
-        scenarios::HeadOnOptions o;
-        o.offset = GetParam().offset;
-        o.axis = GetParam().direction;
-        o.radius_1 = 0.4;
-        o.mass_1 = 2;
-        o.steps_per_contact = steps;
-        const auto c = collide(scenarios::head_on_collision(o), o.steps_before_touch,
-                               o.touch_fraction, steps, false);
+        const auto c = head_on(GetParam(), steps);
         const double error_e = std::abs(c.restitution / c.expected.restitution - 1);
         const double error_t = std::abs(c.duration / c.expected.duration - 1);
         EXPECT_LT(error_e, 0.7 * previous_e) << steps << " steps per contact";

@@ -32,13 +32,6 @@
 namespace viper::dem {
 namespace {
 
-struct Scene {
-    std::string name;
-    std::function<DataSet(const scenarios::SceneOptions&)> build;
-    std::size_t count;
-    Double3 offset;
-};
-
 struct Errors {
     double position = 0, velocity = 0, spin = 0, force = 0, torque = 0, orientation = 0;
 };
@@ -92,13 +85,10 @@ void expect_within(const Errors& e, const scenarios::FloatErrorBounds& bound, do
     EXPECT_LT(e.torque, share * bound.torque);
 }
 
-class KernelAgainstReference : public ::testing::TestWithParam<Scene> {};
+class KernelAgainstReference : public ::testing::TestWithParam<scenarios::NamedScene> {};
 
 TEST_P(KernelAgainstReference, MatchesFloatAndDoubleWithinTheDerivedBounds) {
-    scenarios::SceneOptions options;
-    options.count = GetParam().count;
-    options.offset = GetParam().offset;
-    DataSet data_set = GetParam().build(options);
+    DataSet data_set = scenarios::build(GetParam());
     auto f = load_reference<float>(data_set);
     auto d = load_reference<double>(data_set);
     prime(f);
@@ -124,16 +114,9 @@ TEST_P(KernelAgainstReference, MatchesFloatAndDoubleWithinTheDerivedBounds) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Scenes, KernelAgainstReference,
-    ::testing::Values(
-        Scene{"RandomAtOrigin", scenarios::random_scene, 1000, {0, 0, 0}},
-        Scene{"RandomAt1000", scenarios::random_scene, 1000, {1000, 1000, 1000}},
-        Scene{"DenseAtOrigin", scenarios::dense_lattice_scene, 1000, {0, 0, 0}},
-        Scene{"DenseAt1000", scenarios::dense_lattice_scene, 1000, {1000, 0, -1000}},
-        Scene{"PolydisperseAt1000", scenarios::polydisperse_scene, 500, {-1000, 1000, 0}},
-        Scene{"WallsAt1000", scenarios::wall_contact_scene, 500, {1000, 1000, 0}}),
-    [](const auto& param_info) { return param_info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Scenes, KernelAgainstReference,
+                         ::testing::ValuesIn(scenarios::verification_scenes()),
+                         [](const auto& param_info) { return param_info.param.name; });
 
 }  // namespace
 }  // namespace viper::dem

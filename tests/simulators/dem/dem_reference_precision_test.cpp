@@ -25,13 +25,6 @@
 namespace viper::dem {
 namespace {
 
-struct Scene {
-    std::string name;
-    std::function<DataSet(const scenarios::SceneOptions&)> build;
-    std::size_t count;
-    Double3 offset;
-};
-
 // Largest |float − double| over the spheres.
 struct Errors {
     double position = 0, velocity = 0, spin = 0, force = 0, torque = 0;
@@ -51,16 +44,13 @@ Errors difference(const ReferenceSystem<float>& f, const ReferenceSystem<double>
     return e;
 }
 
-class FloatAgainstDouble : public ::testing::TestWithParam<Scene> {};
+class FloatAgainstDouble : public ::testing::TestWithParam<scenarios::NamedScene> {};
 
 TEST_P(FloatAgainstDouble, StaysWithinTheDerivedBounds) {
-    scenarios::SceneOptions o;
-    o.count = GetParam().count;
-    o.offset = GetParam().offset;
-    const DataSet data_set = GetParam().build(o);
+    const DataSet data_set = scenarios::build(GetParam());
     auto f = load_reference<float>(data_set);
     auto d = load_reference<double>(data_set);
-    ASSERT_GT(f.size(), o.count / 2);  // the lattice rounds to 4 n³ spheres
+    ASSERT_GT(f.size(), GetParam().count / 2);  // the lattice rounds to 4 n³ spheres
     prime(f);
     prime(d);
     EXPECT_GT(max_overlap_ratio(d), 1e-4);  // the scene starts with contacts
@@ -82,16 +72,9 @@ TEST_P(FloatAgainstDouble, StaysWithinTheDerivedBounds) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Scenes, FloatAgainstDouble,
-    ::testing::Values(
-        Scene{"RandomAtOrigin", scenarios::random_scene, 1000, {0, 0, 0}},
-        Scene{"RandomAt1000", scenarios::random_scene, 1000, {1000, 1000, 1000}},
-        Scene{"DenseAtOrigin", scenarios::dense_lattice_scene, 1000, {0, 0, 0}},
-        Scene{"DenseAt1000", scenarios::dense_lattice_scene, 1000, {1000, 0, -1000}},
-        Scene{"PolydisperseAt1000", scenarios::polydisperse_scene, 500, {-1000, 1000, 0}},
-        Scene{"WallsAt1000", scenarios::wall_contact_scene, 500, {1000, 1000, 0}}),
-    [](const auto& param_info) { return param_info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Scenes, FloatAgainstDouble,
+                         ::testing::ValuesIn(scenarios::verification_scenes()),
+                         [](const auto& param_info) { return param_info.param.name; });
 
 }  // namespace
 }  // namespace viper::dem

@@ -557,4 +557,23 @@ FloatErrorBounds float_error_bounds(const DataSet& data_set, int steps, int max_
     return b;
 }
 
+const std::vector<NamedScene>& verification_scenes() {
+    static const std::vector<NamedScene> scenes = {
+        {"RandomAtOrigin", random_scene, 1000, {0, 0, 0}},
+        {"RandomAt1000", random_scene, 1000, {1000, 1000, 1000}},
+        {"DenseAtOrigin", dense_lattice_scene, 1000, {0, 0, 0}},
+        {"DenseAt1000", dense_lattice_scene, 1000, {1000, 0, -1000}},
+        {"PolydisperseAt1000", polydisperse_scene, 500, {-1000, 1000, 0}},
+        {"WallsAt1000", wall_contact_scene, 500, {1000, 1000, 0}},
+    };
+    return scenes;
+}
+
+DataSet build(const NamedScene& scene) {
+    SceneOptions options;
+    options.count = scene.count;
+    options.offset = scene.offset;
+    return scene.build(options);
+}
+
 }  // namespace viper::dem::scenarios

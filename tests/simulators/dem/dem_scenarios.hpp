@@ -16,7 +16,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "libcompute/runtime/data/data_set.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
@@ -148,6 +150,18 @@ DataSet dense_lattice_scene(const SceneOptions& options = {});
 // touching an earlier sphere: sphere–wall contacts of every orientation, plus pair contacts.
 // The box top is 7R above the spheres.
 DataSet wall_contact_scene(const SceneOptions& options = {});
+
+// ---- the verification scenes of the float-vs-double and kernel-vs-reference tests ----
+// Random, dense-lattice, polydisperse and wall-contact scenes, near the origin and far from it;
+// sizes keep the sanitizer build fast.
+struct NamedScene {
+    std::string name;
+    std::function<DataSet(const SceneOptions&)> build;
+    std::size_t count;
+    Double3 offset;
+};
+const std::vector<NamedScene>& verification_scenes();
+DataSet build(const NamedScene& scene);  // with count and offset applied
 
 // ---- float-vs-double error model ----
 
