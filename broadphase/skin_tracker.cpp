@@ -30,15 +30,9 @@ bool SkinTracker::needs_rebuild(const ParticleBuffers& particles, float skin) {
     auto& buffers = context_.buffers();
     auto& kernels = context_.kernels();
     buffers.fill(flag_, vp_uint{0});  // enqueued: no wait before the kernel
-    kernels.set_arg(check_, 0, particles.position);
-    kernels.set_arg(check_, 1, particles.position_low);
-    kernels.set_arg(check_, 2, built_position_);
-    kernels.set_arg(check_, 3, built_position_low_);
-    kernels.set_arg(check_, 4, flag_);
-    kernels.set_arg(check_, 5, 0.5f * skin);
-    kernels.set_arg(check_, 6, particles.count);
-    kernels.enqueue(check_, round_up(particles.count, VP_PARTICLE_LOCAL_SIZE),
-                    VP_PARTICLE_LOCAL_SIZE);
+    kernels.set_args(check_, particles.position, particles.position_low, built_position_,
+                     built_position_low_, flag_, 0.5f * skin, particles.count);
+    kernels.enqueue_elements(check_, particles.count, VP_PARTICLE_LOCAL_SIZE);
     vp_uint rebuild = 0;
     buffers.read(flag_, 0, &rebuild, sizeof(rebuild));
     return rebuild != 0;
@@ -57,13 +51,9 @@ void SkinTracker::remember(const ParticleBuffers& particles) {
     remembered_count_ = particles.count;
     if (particles.count == 0)
         return;
-    kernels.set_arg(remember_, 0, particles.position);
-    kernels.set_arg(remember_, 1, particles.position_low);
-    kernels.set_arg(remember_, 2, built_position_);
-    kernels.set_arg(remember_, 3, built_position_low_);
-    kernels.set_arg(remember_, 4, particles.count);
-    kernels.enqueue(remember_, round_up(particles.count, VP_PARTICLE_LOCAL_SIZE),
-                    VP_PARTICLE_LOCAL_SIZE);
+    kernels.set_args(remember_, particles.position, particles.position_low, built_position_,
+                     built_position_low_, particles.count);
+    kernels.enqueue_elements(remember_, particles.count, VP_PARTICLE_LOCAL_SIZE);
 }
 
 }  // namespace viper

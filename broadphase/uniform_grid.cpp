@@ -88,13 +88,8 @@ vp_grid_status UniformGrid::run_bin(const ParticleBuffers& particles) {
     const vp_uint zero = 0;
     buffers.fill(cell_counts_, &zero, sizeof(zero), 0, cell_count * sizeof(vp_uint));
     buffers.fill(status_, vp_grid_status{});
-    kernels.set_arg(bin_, 0, particles.position);
-    kernels.set_arg(bin_, 1, cell_counts_);
-    kernels.set_arg(bin_, 2, cell_entries_);
-    kernels.set_arg(bin_, 3, status_);
-    kernels.set_arg(bin_, 4, grid_);
-    kernels.enqueue(bin_, round_up(particles.count, VP_PARTICLE_LOCAL_SIZE),
-                    VP_PARTICLE_LOCAL_SIZE);
+    kernels.set_args(bin_, particles.position, cell_counts_, cell_entries_, status_, grid_);
+    kernels.enqueue_elements(bin_, particles.count, VP_PARTICLE_LOCAL_SIZE);
     vp_grid_status status{};
     buffers.read(status_, 0, &status, sizeof(status));
     return status;
@@ -107,17 +102,9 @@ vp_grid_status UniformGrid::run_lists(const ParticleBuffers& particles) {
            std::size_t{particles.count} * grid_.neighbour_capacity * sizeof(vp_uint));
     lists_.capacity = grid_.neighbour_capacity;
     buffers.fill(status_, vp_grid_status{});
-    kernels.set_arg(lists_kernel_, 0, particles.position);
-    kernels.set_arg(lists_kernel_, 1, particles.position_low);
-    kernels.set_arg(lists_kernel_, 2, particles.radius);
-    kernels.set_arg(lists_kernel_, 3, cell_counts_);
-    kernels.set_arg(lists_kernel_, 4, cell_entries_);
-    kernels.set_arg(lists_kernel_, 5, lists_.counts);
-    kernels.set_arg(lists_kernel_, 6, lists_.neighbours);
-    kernels.set_arg(lists_kernel_, 7, status_);
-    kernels.set_arg(lists_kernel_, 8, grid_);
-    kernels.enqueue(lists_kernel_, round_up(particles.count, VP_PARTICLE_LOCAL_SIZE),
-                    VP_PARTICLE_LOCAL_SIZE);
+    kernels.set_args(lists_kernel_, particles.position, particles.position_low, particles.radius,
+                     cell_counts_, cell_entries_, lists_.counts, lists_.neighbours, status_, grid_);
+    kernels.enqueue_elements(lists_kernel_, particles.count, VP_PARTICLE_LOCAL_SIZE);
     vp_grid_status status{};
     buffers.read(status_, 0, &status, sizeof(status));
     return status;

@@ -239,6 +239,12 @@ void KernelManager::enqueue(KernelId kernel, const WorkRange& global, const Work
     }
 }
 
+void KernelManager::enqueue_elements(KernelId kernel, std::size_t count, std::size_t local) {
+    if (count == 0)
+        return;
+    enqueue(kernel, round_up(count, local), local);
+}
+
 std::vector<KernelTiming> KernelManager::timings() {
     impl_->collect_pending();
     std::vector<KernelTiming> result;

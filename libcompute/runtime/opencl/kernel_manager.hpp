@@ -92,7 +92,17 @@ class KernelManager {
         set_arg_bytes(kernel, index, &value, sizeof(T));
     }
 
+    // Sets arguments 0, 1, 2, ... in order (buffers by BufferId, values as with set_arg).
+    template <class... Args>
+    void set_args(KernelId kernel, const Args&... args) {
+        unsigned index = 0;
+        (set_arg(kernel, index++, args), ...);
+    }
+
     void enqueue(KernelId kernel, const WorkRange& global, const WorkRange& local = {});
+    // One work-item per element: `count` rounded up to a multiple of `local` (the kernel guards
+    // i >= count); nothing is enqueued for count 0.
+    void enqueue_elements(KernelId kernel, std::size_t count, std::size_t local);
 
     // Per-kernel times of all launches since the last reset (waits for them to finish).
     // Empty when the context was created without profiling.

@@ -42,12 +42,6 @@ cl_float4 to_cl(const Float3& v) {
     return cl_float4{{v.x, v.y, v.z, 0.f}};
 }
 
-void launch(KernelManager& kernels, KernelId kernel, std::uint32_t count) {
-    if (count == 0)
-        return;
-    kernels.enqueue(kernel, round_up(count, VP_PARTICLE_LOCAL_SIZE), VP_PARTICLE_LOCAL_SIZE);
-}
-
 // The region the broad phase grid covers: the closed domain if it has one, else the spheres'
 // bounding box with a margin (spheres leaving it are still found, only less efficiently).
 void grid_bounds(const DataSet& set, const ObjectGroup& spheres, float max_radius, Float3& min,
@@ -330,12 +324,8 @@ vp_dem_params dem_params(const DataSet& set, std::uint32_t spheres, std::uint32_
 void DemSimulator::set_contact_args(KernelId kernel, unsigned first_tail) {
     auto& kernels = context_.kernels();
     const auto& b = *bound_;
-    kernels.set_arg(kernel, 0, b.translation.position);
-    kernels.set_arg(kernel, 1, b.translation.position_low);
-    kernels.set_arg(kernel, 2, b.velocity);
-    kernels.set_arg(kernel, 3, b.angular_velocity);
-    kernels.set_arg(kernel, 4, b.radius);
-    kernels.set_arg(kernel, 5, b.material);
+    kernels.set_args(kernel, b.translation.position, b.translation.position_low, b.velocity,
+                     b.angular_velocity, b.radius, b.material);
     kernels.set_arg(kernel, first_tail, pair_table_);
     kernels.set_arg(kernel, first_tail + 1, b.translation.force);
     kernels.set_arg(kernel, first_tail + 2, b.rotation.torque);
@@ -354,7 +344,7 @@ void DemSimulator::sphere_collisions() {
     kernels.set_arg(sphere_kernel_, 6, lists.counts);
     kernels.set_arg(sphere_kernel_, 7, lists.neighbours);
     kernels.set_arg(sphere_kernel_, 8, lists.capacity);
-    launch(kernels, sphere_kernel_, b.spheres);
+    kernels.enqueue_elements(sphere_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
 }
 
 void DemSimulator::boundary_collisions() {
@@ -366,7 +356,7 @@ void DemSimulator::boundary_collisions() {
     kernels.set_arg(wall_kernel_, 6, b.wall_point);
     kernels.set_arg(wall_kernel_, 7, b.wall_normal);
     kernels.set_arg(wall_kernel_, 8, b.wall_material);
-    launch(kernels, wall_kernel_, b.spheres);
+    kernels.enqueue_elements(wall_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
 }
 
 void DemSimulator::forces() {
@@ -383,17 +373,15 @@ void DemSimulator::forces() {
     kernels.set_arg(forces_kernel_, 10, b.wall_normal);
     kernels.set_arg(forces_kernel_, 11, b.wall_material);
     kernels.set_arg(forces_kernel_, 12, b.translation.mass);
-    launch(kernels, forces_kernel_, b.spheres);
+    kernels.enqueue_elements(forces_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
 }
 
 void DemSimulator::gravity() {
     auto& kernels = context_.kernels();
     const auto& b = *bound_;
     const auto params = dem_params(data_sets().active(), b.spheres, b.walls, b.materials);
-    kernels.set_arg(gravity_kernel_, 0, b.translation.mass);
-    kernels.set_arg(gravity_kernel_, 1, b.translation.force);
-    kernels.set_arg(gravity_kernel_, 2, params);
-    launch(kernels, gravity_kernel_, b.spheres);
+    kernels.set_args(gravity_kernel_, b.translation.mass, b.translation.force, params);
+    kernels.enqueue_elements(gravity_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
 }
 
 void DemSimulator::advance_velocities() {
@@ -412,16 +400,10 @@ void DemSimulator::check_for_failures() {
     buffers.fill(check_status_, &no_failure, sizeof(vp_uint), 0, sizeof(vp_uint));
     buffers.fill(check_status_, &zero, sizeof(vp_uint), sizeof(vp_uint), 2 * sizeof(vp_uint));
     const auto& parameters = data_sets().active().parameters();
-    kernels.set_arg(check_kernel_, 0, b.translation.position);
-    kernels.set_arg(check_kernel_, 1, b.translation.position_low);
-    kernels.set_arg(check_kernel_, 2, b.velocity);
-    kernels.set_arg(check_kernel_, 3, b.max_overlap);
-    kernels.set_arg(check_kernel_, 4, check_status_);
-    kernels.set_arg(check_kernel_, 5, to_cl(parameters.as<Float3>("domain_min")));
-    kernels.set_arg(check_kernel_, 6, to_cl(parameters.as<Float3>("domain_max")));
-    kernels.set_arg(check_kernel_, 7, kMaxOverlapRatio);
-    kernels.set_arg(check_kernel_, 8, b.spheres);
-    launch(kernels, check_kernel_, b.spheres);
+    kernels.set_args(check_kernel_, b.translation.position, b.translation.position_low, b.velocity,
+                     b.max_overlap, check_status_, to_cl(parameters.as<Float3>("domain_min")),
+                     to_cl(parameters.as<Float3>("domain_max")), kMaxOverlapRatio, b.spheres);
+    kernels.enqueue_elements(check_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
     vp_uint status[3];
     buffers.read(check_status_, 0, status, sizeof(status));
     spheres_outside_ = status[2];
