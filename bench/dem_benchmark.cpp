@@ -6,6 +6,9 @@
 //   dense:    simple-cubic lattice of touching spheres (R = 0.5, spacing 1.0), ~4.3 contacts per
 //             sphere after settling, under gravity in a box of walls, no neighbour rebuilds needed
 //   agitated: spacing 1.05, fast random velocities, ~0.2 contacts per sphere
+// Programs: dense/agitated run the thesis program (the reference path), dense_fast/agitated_fast
+// the fast program (one vectorised kernel per step, dem_fast_step.hpp). Compare them as a ratio
+// within one run: the machine is shared and absolute timings are noisy.
 // Counters: particle_steps_per_second, and ms_per_step_<kernel> from profiling events.
 #include <benchmark/benchmark.h>
 
@@ -23,6 +26,11 @@ namespace {
 // t_c ≈ π √(m_eff / k) = 1.6e-2 s, so dt = 1e-4 resolves a contact with ~160 steps.
 // The same numbers are in bench/peers/lammps_dem.sh.
 constexpr double kDt = 1e-4;
+// Every case runs the same steps (20 warm-up, then 200 × 10 measured, as the 2000 steps of
+// bench/peers/lammps_dem.sh), so a faster program does not reach later, costlier states of the
+// scene than a slower one (the dense lattice settles into contact, agitated spheres collide and
+// spin up).
+constexpr int kIterations = 200;
 const Material kMaterial{1000.f, 1e7f, 2e4f, 2e4f, 0.5f};
 
 DataSets lattice(std::size_t n, double spacing, double speed) {
@@ -51,10 +59,12 @@ DataSets lattice(std::size_t n, double spacing, double speed) {
     return sets;
 }
 
-void run(benchmark::State& state, double spacing, double speed) {
+void run(benchmark::State& state, double spacing, double speed, const char* program = "thesis") {
     ComputeContext context({.device = "", .profiling = true});
     const auto n = static_cast<std::size_t>(state.range(0));
-    DemSimulator simulator(context, lattice(n, spacing, speed));
+    DemOptions options;
+    options.program = program;
+    DemSimulator simulator(context, lattice(n, spacing, speed), options);
     simulator.run_iterations(20);  // warm-up: JIT per local size, first neighbour lists
     context.finish();
     context.kernels().reset_timings();
@@ -69,6 +79,13 @@ void run(benchmark::State& state, double spacing, double speed) {
         benchmark::Counter(particle_steps, benchmark::Counter::kIsRate);
     for (const auto& timing : context.kernels().timings())
         state.counters["ms_per_step_" + timing.kernel] = timing.total_ms / double(steps);
+    if (const auto* fast = simulator.fast_step_driver()) {
+        // Share of groups whose neighbours are vector loads (spheres in spatial order).
+        const auto groups = fast->group_counts();
+        state.counters["ordered_groups"] = double(groups.ordered) / double(groups.groups);
+    }
+    state.counters["max_neighbours"] = simulator.broadphase().stats().max_neighbours;
+    state.counters["neighbour_builds"] = double(simulator.neighbour_builds());
 }
 
 void dense(benchmark::State& state) {
@@ -77,12 +94,19 @@ void dense(benchmark::State& state) {
 void agitated(benchmark::State& state) {
     run(state, 1.05, 2.0);
 }
+void dense_fast(benchmark::State& state) {
+    run(state, 1.0, 0.0, "fast");
+}
+void agitated_fast(benchmark::State& state) {
+    run(state, 1.05, 2.0, "fast");
+}
 
 BENCHMARK(dense)
     ->Arg(4096)
     ->Arg(32768)
     ->Arg(65536)
     ->Arg(262144)
+    ->Iterations(kIterations)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(agitated)
@@ -90,6 +114,23 @@ BENCHMARK(agitated)
     ->Arg(32768)
     ->Arg(65536)
     ->Arg(262144)
+    ->Iterations(kIterations)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(dense_fast)
+    ->Arg(4096)
+    ->Arg(32768)
+    ->Arg(65536)
+    ->Arg(262144)
+    ->Iterations(kIterations)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(agitated_fast)
+    ->Arg(4096)
+    ->Arg(32768)
+    ->Arg(65536)
+    ->Arg(262144)
+    ->Iterations(kIterations)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

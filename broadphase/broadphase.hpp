@@ -58,8 +58,11 @@ class Broadphase {
     virtual BroadphaseStats stats() const = 0;
 };
 
-// The methods by name ("uniform_grid"); an unknown name throws Error listing the known ones.
+// The methods by name (broadphase_names(): binning, neighbour_lists, compound, uniform_grid, ...);
+// an unknown name throws Error listing the known ones.
 std::unique_ptr<Broadphase> make_broadphase(std::string_view name, ComputeContext& context);
 std::vector<std::string> broadphase_names();
+// The names as one line "binning, neighbour_lists, ..." for messages and help texts.
+std::string broadphase_name_list();
 
 }  // namespace viper

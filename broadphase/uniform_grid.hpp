@@ -26,7 +26,6 @@ class UniformGrid final : public Broadphase {
     void layout(const ParticleBuffers& particles, const BroadphaseSettings& settings);
     void ensure(BufferId& id, const char* name, std::size_t bytes);
     vp_grid_status run_bin(const ParticleBuffers& particles);
-    vp_grid_status run_lists(const ParticleBuffers& particles);
 
     ComputeContext& context_;
     KernelId bin_, lists_kernel_;

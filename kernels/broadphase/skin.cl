@@ -7,8 +7,8 @@
  * skin_remember stores the positions of the build.
  * Host driver: broadphase/skin_tracker.hpp.
  */
-#include "common/viper_shared.h"
 #include "common/compensated.h"
+#include "common/viper_shared.h"
 
 /* Reads: position, position_low, built_position, built_position_low. Writes: *rebuild (1). */
 __kernel void skin_check(__global const float4* position, __global const float4* position_low,
@@ -16,10 +16,12 @@ __kernel void skin_check(__global const float4* position, __global const float4*
                          __global const float4* built_position_low, __global uint* rebuild,
                          const float half_skin, const uint count) {
     const uint i = get_global_id(0);
-    if (i >= count) return;
+    if (i >= count)
+        return;
     const float4 d = compensated_difference(position[i], position_low[i], built_position[i],
                                             built_position_low[i]);
-    if (dot(d.xyz, d.xyz) > half_skin * half_skin) atomic_or(rebuild, 1u);
+    if (dot(d.xyz, d.xyz) > half_skin * half_skin)
+        atomic_or(rebuild, 1u);
 }
 
 /* Reads: position, position_low. Writes: built_position, built_position_low. */
@@ -27,7 +29,8 @@ __kernel void skin_remember(__global const float4* position, __global const floa
                             __global float4* built_position, __global float4* built_position_low,
                             const uint count) {
     const uint i = get_global_id(0);
-    if (i >= count) return;
+    if (i >= count)
+        return;
     built_position[i] = position[i];
     built_position_low[i] = position_low[i];
 }

@@ -12,9 +12,9 @@
  */
 #include "common/viper_shared.h"
 
-__kernel __attribute__((reqd_work_group_size(VP_SELF_CHECK_LOCAL_SIZE, 1, 1)))
-void self_check_saxpy(__global const float4* x, __global float4* y,
-                      __global float* partial_sums, const vp_self_check_params params) {
+__kernel __attribute__((reqd_work_group_size(VP_SELF_CHECK_LOCAL_SIZE, 1, 1))) void
+self_check_saxpy(__global const float4* x, __global float4* y, __global float* partial_sums,
+                 const vp_self_check_params params) {
     __local float scratch[VP_SELF_CHECK_LOCAL_SIZE];
     const uint i = get_global_id(0);
     const uint lid = get_local_id(0);
@@ -26,17 +26,20 @@ void self_check_saxpy(__global const float4* x, __global float4* y,
     scratch[lid] = (i < params.count) ? value.x : 0.0f;
     barrier(CLK_LOCAL_MEM_FENCE);
     for (uint stride = VP_SELF_CHECK_LOCAL_SIZE / 2; stride > 0; stride /= 2) {
-        if (lid < stride) scratch[lid] += scratch[lid + stride];
+        if (lid < stride)
+            scratch[lid] += scratch[lid + stride];
         barrier(CLK_LOCAL_MEM_FENCE);
     }
-    if (lid == 0) partial_sums[get_group_id(0)] = scratch[0];
+    if (lid == 0)
+        partial_sums[get_group_id(0)] = scratch[0];
 }
 
 /* Offset of a member measured on a private instance (no null-pointer tricks). */
 #define VP_OFFSET_OF(object, field) ((uint)((char*)&(object).field - (char*)&(object)))
 
 __kernel void shared_layout(__global uint* out) {
-    if (get_global_id(0) != 0) return;
+    if (get_global_id(0) != 0)
+        return;
     vp_self_check_params self_check;
     vp_grid_params grid;
     vp_contact_params contact;

@@ -9,8 +9,8 @@
  * Host driver: libcompute/simulators/dem/dem_simulator.hpp;
  * CPU reference: libcompute/simulators/dem/dem_reference.hpp.
  */
-#include "common/viper_shared.h"
 #include "common/compensated.h"
+#include "common/viper_shared.h"
 #include "dem/contact_model.h"
 
 /* The state of sphere i that its contacts need. */
@@ -53,7 +53,8 @@ inline void gather_sphere_contacts(const sphere_state* s, uint i, __global const
         const float3 d = compensated_difference(s->hi, s->lo, position[j], position_low[j]).xyz;
         const float distance = length(d);
         const float overlap = s->r + radius[j] - distance;
-        if (!(overlap > 0.0f) || distance == 0.0f) continue; /* NaN-safe: no contact */
+        if (!(overlap > 0.0f) || distance == 0.0f)
+            continue; /* NaN-safe: no contact */
         const float3 n = d / distance;
         add_contact(n, overlap, s->v - velocity[j].xyz,
                     s->r * s->w + radius[j] * angular_velocity[j].xyz, s->r,
@@ -73,7 +74,8 @@ inline void gather_wall_contacts(const sphere_state* s, __global const float4* w
         /* (hi - p) is exact for a nearby wall point; lo adds the remainder. */
         const float height = dot((s->hi - wall_point[k]).xyz + s->lo.xyz, n);
         const float overlap = s->r - height;
-        if (!(overlap > 0.0f)) continue;
+        if (!(overlap > 0.0f))
+            continue;
         add_contact(n, overlap, s->v, s->r * s->w, s->r, s->pair_row[wall_material[k]], f, t);
         *worst = fmax(*worst, overlap / s->r);
     }
@@ -82,18 +84,16 @@ inline void gather_wall_contacts(const sphere_state* s, __global const float4* w
 /* Reads: position(+low), velocity, angular_velocity, radius, material, neighbour lists, pairs.
  * Reads/writes: force, torque (adds). Writes: max_overlap (max xi / min(R_i, R_j)).
  * Precondition: neighbour lists built for these positions (or within their skin). */
-__kernel void dem_sphere_collisions(__global const float4* position,
-                                    __global const float4* position_low,
-                                    __global const float4* velocity,
-                                    __global const float4* angular_velocity,
-                                    __global const float* radius, __global const uint* material,
-                                    __global const uint* neighbour_counts,
-                                    __global const uint* neighbours, const uint neighbour_capacity,
-                                    __global const vp_contact_params* pairs,
-                                    __global float4* force, __global float4* torque,
-                                    __global float* max_overlap, const vp_dem_params params) {
+__kernel void dem_sphere_collisions(
+    __global const float4* position, __global const float4* position_low,
+    __global const float4* velocity, __global const float4* angular_velocity,
+    __global const float* radius, __global const uint* material,
+    __global const uint* neighbour_counts, __global const uint* neighbours,
+    const uint neighbour_capacity, __global const vp_contact_params* pairs, __global float4* force,
+    __global float4* torque, __global float* max_overlap, const vp_dem_params params) {
     const uint i = get_global_id(0);
-    if (i >= params.sphere_count) return;
+    if (i >= params.sphere_count)
+        return;
     const sphere_state s = load_sphere(i, position, position_low, velocity, angular_velocity,
                                        radius, material, pairs, params.material_count);
     float3 f = force[i].xyz;
@@ -109,19 +109,16 @@ __kernel void dem_sphere_collisions(__global const float4* position,
 
 /* Reads: position(+low), velocity, angular_velocity, radius, material, walls, pairs.
  * Reads/writes: force, torque (adds), max_overlap (max with xi / R_i). */
-__kernel void dem_wall_collisions(__global const float4* position,
-                                  __global const float4* position_low,
-                                  __global const float4* velocity,
-                                  __global const float4* angular_velocity,
-                                  __global const float* radius, __global const uint* material,
-                                  __global const float4* wall_point,
-                                  __global const float4* wall_normal,
-                                  __global const uint* wall_material,
-                                  __global const vp_contact_params* pairs,
-                                  __global float4* force, __global float4* torque,
-                                  __global float* max_overlap, const vp_dem_params params) {
+__kernel void dem_wall_collisions(
+    __global const float4* position, __global const float4* position_low,
+    __global const float4* velocity, __global const float4* angular_velocity,
+    __global const float* radius, __global const uint* material, __global const float4* wall_point,
+    __global const float4* wall_normal, __global const uint* wall_material,
+    __global const vp_contact_params* pairs, __global float4* force, __global float4* torque,
+    __global float* max_overlap, const vp_dem_params params) {
     const uint i = get_global_id(0);
-    if (i >= params.sphere_count) return;
+    if (i >= params.sphere_count)
+        return;
     const sphere_state s = load_sphere(i, position, position_low, velocity, angular_velocity,
                                        radius, material, pairs, params.material_count);
     float3 f = force[i].xyz;
@@ -143,7 +140,8 @@ inline float3 body_force(float mass, const vp_dem_params* params) {
 __kernel void dem_gravity(__global const float* mass, __global float4* force,
                           const vp_dem_params params) {
     const uint i = get_global_id(0);
-    if (i >= params.sphere_count) return;
+    if (i >= params.sphere_count)
+        return;
     force[i] = (float4)(force[i].xyz + body_force(mass[i], &params), 0.0f);
 }
 
@@ -160,7 +158,8 @@ __kernel void dem_forces(__global const float4* position, __global const float4*
                          __global float4* force, __global float4* torque,
                          __global float* max_overlap, const vp_dem_params params) {
     const uint i = get_global_id(0);
-    if (i >= params.sphere_count) return;
+    if (i >= params.sphere_count)
+        return;
     const sphere_state s = load_sphere(i, position, position_low, velocity, angular_velocity,
                                        radius, material, pairs, params.material_count);
     float3 f = (float3)(0.0f);
@@ -185,7 +184,8 @@ __kernel void dem_check(__global const float4* position, __global const float4* 
                         __global uint* status, const float4 domain_min, const float4 domain_max,
                         const float max_overlap_ratio, const uint count) {
     const uint i = get_global_id(0);
-    if (i >= count) return;
+    if (i >= count)
+        return;
     const float4 x = position[i] + position_low[i];
     const float4 v = velocity[i];
     const int finite = all(isfinite(x.xyz)) && all(isfinite(v.xyz));
@@ -193,5 +193,6 @@ __kernel void dem_check(__global const float4* position, __global const float4* 
         atomic_min(&status[0], i);
         atomic_or(&status[1], finite ? 2u : 1u);
     }
-    if (any(x.xyz < domain_min.xyz) || any(x.xyz > domain_max.xyz)) atomic_inc(&status[2]);
+    if (any(x.xyz < domain_min.xyz) || any(x.xyz > domain_max.xyz))
+        atomic_inc(&status[2]);
 }

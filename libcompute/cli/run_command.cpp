@@ -29,8 +29,12 @@ struct RunOptions {
     std::optional<std::string> out;
     std::optional<std::string> format;
     std::optional<std::uint64_t> every;
-    std::string broadphase = "uniform_grid";
-    std::string checkpoint;  // file to write
+    std::optional<std::string> broadphase;  // else the scene's, else DemOptions' default
+    std::optional<std::string> rebuild;
+    std::optional<float> offset;
+    std::optional<float> max_speed;
+    std::optional<std::string> program;  // else the scene's "run.program", else "thesis"
+    std::string checkpoint;              // file to write
     std::uint64_t checkpoint_every = 0;
     std::string restart;  // checkpoint to continue from
     bool quiet = false;
@@ -124,8 +128,16 @@ void print_summary(const DataSet& set, const dem::DemSimulator& simulator, doubl
     std::printf("  max overlap          %.4g %% of a radius\n", 100 * max_overlap);
     std::printf("  max velocity         %.6g m/s\n", max_speed);
     std::printf("  outside the domain   %u spheres\n", simulator.spheres_outside_domain());
-    std::printf("  neighbour builds     %llu\n",
+    const auto& policy = simulator.rebuild_schedule().policy();
+    std::printf("  neighbour search     %s, rebuild %s, offset %.3g r_max: %llu builds",
+                std::string(simulator.broadphase().name()).c_str(),
+                std::string(rebuild_rule_name(policy.rule)).c_str(), policy.offset_fraction,
                 static_cast<unsigned long long>(simulator.neighbour_builds()));
+    if (policy.rule == RebuildRule::fixed_skip)
+        std::printf(", %llu late (v_max %.3g m/s exceeded)",
+                    static_cast<unsigned long long>(simulator.rebuild_schedule().late_rebuilds()),
+                    policy.max_speed);
+    std::printf("\n");
     if (seconds > 0 && steps_run > 0)
         std::printf("  throughput           %.0f steps/s, %.3g particle-steps/s (%.2f s)\n",
                     double(steps_run) / seconds,
@@ -142,7 +154,19 @@ void run(const RunOptions& options) {
 
     DataSets data_sets = std::move(loaded.data_sets);
     dem::DemOptions dem_options;
-    dem_options.broadphase = options.broadphase;
+    // The command line overrides the scene's "run.broadphase", which overrides the defaults.
+    const auto& chosen = loaded.run.broadphase;
+    dem_options.broadphase =
+        options.broadphase.value_or(chosen.method.value_or(dem_options.broadphase));
+    RebuildOverrides rebuild = chosen.rebuild;
+    if (options.rebuild)
+        rebuild.rule = parse_rebuild_rule(*options.rebuild);
+    if (options.offset)
+        rebuild.offset_fraction = options.offset;
+    if (options.max_speed)
+        rebuild.max_speed = options.max_speed;
+    dem_options.rebuild = with_overrides(default_rebuild_policy(dem_options.broadphase), rebuild);
+    dem_options.program = options.program.value_or(loaded.run.program.value_or("thesis"));
     output::CheckpointMeta resumed;
     if (!options.restart.empty()) {
         auto checkpoint = output::load_checkpoint(options.restart);
@@ -246,7 +270,20 @@ void add_run_command(CLI::App& app) {
     command->add_option("-o,--out", options->out, "Directory for frames");
     command->add_option("-f,--format", options->format, "Frame format: vtk|vtp, lammps, xyz, csv");
     command->add_option("-e,--every", options->every, "Write a frame every K steps");
-    command->add_option("--broadphase", options->broadphase, "Neighbour search method");
+    command->add_option("--broadphase", options->broadphase,
+                        "Neighbour search method: " + broadphase_name_list());
+    command->add_option("--rebuild", options->rebuild,
+                        "When to rebuild it: every_step, displacement, fixed_skip");
+    command
+        ->add_option("--offset", options->offset,
+                     "Offset (Verlet skin) as a fraction of the largest radius")
+        ->check(CLI::NonNegativeNumber);
+    command->add_option("--max-speed", options->max_speed, "v_max for fixed_skip rebuilds [m/s]")
+        ->check(CLI::PositiveNumber);
+    command
+        ->add_option("--program", options->program,
+                     "Step program: thesis (reference), fused, fast (docs/dem.md)")
+        ->check(CLI::IsMember({"thesis", "fused", "fast"}));
     command->add_option("--checkpoint", options->checkpoint, "Checkpoint file to write");
     command->add_option("--checkpoint-every", options->checkpoint_every,
                         "Write the checkpoint every K steps (and at the end)");

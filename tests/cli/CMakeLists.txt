@@ -35,3 +35,19 @@ add_test(NAME cli.run_frames_and_restart_bit_identically
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.cmake)
 set_tests_properties(cli.run_frames_and_restart_bit_identically PROPERTIES
   ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}")
+
+# The neighbour search is chosen on the command line (over the scene's run.broadphase), with
+# its rebuild rule; the summary says what ran.
+add_test(NAME cli.run_with_a_chosen_broadphase_and_rebuild_rule
+         COMMAND viper run ${CMAKE_CURRENT_SOURCE_DIR}/data/small_scene.json --steps 200 -q
+                 --broadphase compound --rebuild fixed_skip --offset 0.3 --max-speed 5)
+set_tests_properties(cli.run_with_a_chosen_broadphase_and_rebuild_rule PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "neighbour search +compound, rebuild fixed_skip, offset 0.3 r_max: [0-9]+ builds, 0 late")
+
+add_test(NAME cli.run_unknown_broadphase_lists_the_methods
+         COMMAND viper run ${CMAKE_CURRENT_SOURCE_DIR}/data/small_scene.json --steps 1
+                 --broadphase octree)
+set_tests_properties(cli.run_unknown_broadphase_lists_the_methods PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "unknown broad phase 'octree' \\(known: binning, neighbour_lists, compound, uniform_grid, hash_grid, projected_grid\\)")

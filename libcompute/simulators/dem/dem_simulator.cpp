@@ -23,7 +23,8 @@ constexpr const char* kGravity = "gravity";
 constexpr const char* kAdvanceVelocities = "advance velocities";
 constexpr const char* kCopyToHost = "copy to host";
 constexpr const char* kCheck = "check for failures";
-constexpr const char* kForces = "forces";  // reset + sphere + boundary collisions + gravity
+constexpr const char* kForces = "forces";       // reset + sphere + boundary collisions + gravity
+constexpr const char* kFastStep = "fast step";  // a whole step, dem_fast_step.hpp
 // Overlap (of the smaller radius) beyond which the run stops: the contact model is no longer
 // meaningful and dt is almost certainly too large (docs/dem.md, guards).
 constexpr float kMaxOverlapRatio = 0.5f;
@@ -89,7 +90,7 @@ DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptio
       options_(std::move(options)),
       integrator_(context),
       broadphase_(make_broadphase(options_.broadphase, context)),
-      skin_(context) {
+      rebuild_(context, options_.rebuild.value_or(default_rebuild_policy(options_.broadphase))) {
     this->data_sets() = std::move(data_sets);
     auto& kernels = context.kernels();
     const auto program = kernels.build_program("dem/dem.cl");
@@ -115,7 +116,8 @@ DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptio
     sequence.register_step(kCopyToHost, [this] { copy_to_host(); });
     sequence.register_step(kCheck, [this] { check_for_failures(); });
     sequence.register_step(kForces, [this] { forces(); });
-    sequence.program(thesis_program());
+    sequence.register_step(kFastStep, [this] { fast_step(); });
+    sequence.program(program_named(options_.program));
 
     bind();
     if (options_.prime_forces)
@@ -138,6 +140,21 @@ std::vector<std::string> DemSimulator::thesis_program() {
 
 std::vector<std::string> DemSimulator::fused_program() {
     return {kAdvancePositions, kUpdateNeighbours, kForces, kAdvanceVelocities, kCheck};
+}
+
+// The fast step includes the neighbour-list update, the check for failures and the clock.
+std::vector<std::string> DemSimulator::fast_program() {
+    return {kFastStep};
+}
+
+std::vector<std::string> DemSimulator::program_named(const std::string& name) {
+    if (name == "thesis")
+        return thesis_program();
+    if (name == "fused")
+        return fused_program();
+    if (name == "fast")
+        return fast_program();
+    throw Error("DEM program '" + name + "' is unknown (thesis, fused, fast)");
 }
 
 void DemSimulator::set_clock(std::uint64_t steps, double time) {
@@ -197,11 +214,11 @@ void DemSimulator::bind() {
                         " but there are " + std::to_string(b->materials) + " materials");
     }
     b->settings.max_radius = max_radius > 0 ? max_radius : 0.5f;
-    b->settings.skin = options_.skin_fraction * b->settings.max_radius;
+    b->settings.skin = rebuild_.policy().offset_fraction * b->settings.max_radius;
     grid_bounds(set, spheres, b->settings.max_radius, b->settings.bounds_min,
                 b->settings.bounds_max);
     bound_ = std::move(b);
-    skin_.invalidate();  // positions or counts may have changed on the host
+    rebuild_.invalidate();  // positions or counts may have changed on the host
     upload_pair_table();
 }
 
@@ -227,13 +244,15 @@ void DemSimulator::upload_pair_table() {
 }
 
 void DemSimulator::copy_to_host() {
+    if (fast_)
+        fast_->write_back(fast_binding());
     context_.finish();
     pull_all(data_sets().active(), context_.buffers(), BufferRole::Simulation);
 }
 
 void DemSimulator::upload_changes() {
     auto& set = data_sets().active();
-    skin_.invalidate();  // commands may have moved spheres: rebuild the lists once
+    rebuild_.invalidate();  // commands may have moved spheres: rebuild the lists once
     if (rebind_) {
         bind();  // allocates what grew, uploads everything that is dirty
         rebind_ = false;
@@ -260,6 +279,8 @@ void DemSimulator::before_commands() {
     copy_to_host();
 }
 void DemSimulator::after_commands() {
+    if (fast_)
+        fast_->leave();  // before_commands wrote its state back; commands may change it
     upload_changes();
 }
 // New objects need F before the next half kick; re-evaluating all forces is the simple, correct
@@ -282,16 +303,18 @@ void DemSimulator::evaluate_forces() {
 }
 
 void DemSimulator::advance_positions_and_rotations() {
+    leave_fast_step();
     const float dt = data_sets().active().parameters().as<float>("dt");
     integrator_.advance_positions(bound_->translation, bound_->spheres, dt);
     integrator_.advance_rotations(bound_->rotation, bound_->spheres, dt);
 }
 
 void DemSimulator::update_neighbour_lists() {
-    if (!skin_.needs_rebuild(bound_->particles, bound_->settings.skin))
+    const float dt = data_sets().active().parameters().as<float>("dt");
+    if (!rebuild_.due(bound_->particles, bound_->settings.skin, dt))
         return;
     broadphase_->build(bound_->particles, bound_->settings);
-    skin_.remember(bound_->particles);
+    rebuild_.built(bound_->particles);
     ++neighbour_builds_;
 }
 
@@ -407,15 +430,16 @@ void DemSimulator::check_for_failures() {
     vp_uint status[3];
     buffers.read(check_status_, 0, status, sizeof(status));
     spheres_outside_ = status[2];
-    if (status[0] == kNoFailure)
-        return;
+    if (status[0] != kNoFailure)
+        report_failure(status[0], status[1]);
+}
 
-    // Name the sphere and what is wrong with it, from its current device state.
+// Names the sphere and what is wrong with it, from its current device state.
+void DemSimulator::report_failure(std::uint32_t i, std::uint32_t failure) {
     copy_to_host();
     const auto& spheres = data_sets().active().group(options_.spheres);
-    const auto i = status[0];
     std::string what;
-    if (status[1] & 1u) {
+    if (failure & 1u) {
         what = "non-finite position " + spheres.attribute("position").print(i) + " or velocity " +
                spheres.attribute("velocity").print(i);
     } else {
@@ -426,6 +450,65 @@ void DemSimulator::check_for_failures() {
     }
     throw Error("step " + std::to_string(steps_) + ": sphere " + std::to_string(i) + " of '" +
                 options_.spheres + "': " + what);
+}
+
+// ---- the fast program (dem_fast_step.hpp) ---------------------------------------------------
+
+FastStepBinding DemSimulator::fast_binding() const {
+    const auto& b = *bound_;
+    FastStepBinding f;
+    f.spheres = b.spheres;
+    f.walls = b.walls;
+    f.position = b.translation.position;
+    f.position_low = b.translation.position_low;
+    f.velocity = b.velocity;
+    f.angular_velocity = b.angular_velocity;
+    f.orientation = b.rotation.orientation;
+    f.force = b.translation.force;
+    f.torque = b.rotation.torque;
+    f.mass = b.translation.mass;
+    f.radius = b.radius;
+    f.material = b.material;
+    f.max_overlap = b.max_overlap;
+    f.wall_point = b.wall_point;
+    f.wall_normal = b.wall_normal;
+    f.wall_material = b.wall_material;
+    f.pair_table = pair_table_;
+    f.settings = b.settings;
+    // The fast step evaluates the displacement rule in its kernel at no cost, so it applies it
+    // for fixed_skip too (never later than the thesis rule would, docs/dem.md).
+    f.rebuild_every_step = rebuild_.policy().rule == RebuildRule::every_step;
+    return f;
+}
+
+void DemSimulator::fast_step() {
+    const auto& set = data_sets().active();
+    const auto& b = *bound_;
+    if (!fast_)
+        fast_ = std::make_unique<DemFastStep>(context_, options_.fast_step_width);
+    const auto binding = fast_binding();
+    const auto params = dem_params(set, b.spheres, b.walls, b.materials);
+    if (!fast_->entered())
+        fast_->enter(binding, params);
+    const auto& parameters = set.parameters();
+    const FastStepLimits limits{parameters.as<Float3>("domain_min"),
+                                parameters.as<Float3>("domain_max"), kMaxOverlapRatio};
+    const auto status = fast_->step(binding, params, limits, *broadphase_);
+    if (status.rebuilt_lists)
+        ++neighbour_builds_;
+    ++steps_;
+    time_ += static_cast<double>(params.dt);
+    spheres_outside_ = status.outside_domain;
+    if (status.failed_sphere != FastStepStatus::kNoFailure)
+        report_failure(status.failed_sphere, status.failure);
+}
+
+void DemSimulator::leave_fast_step() {
+    if (!fast_ || !fast_->entered())
+        return;
+    fast_->write_back(fast_binding());
+    fast_->leave();
+    rebuild_.invalidate();  // the fast step built the lists for other positions
 }
 
 }  // namespace viper::dem

@@ -23,6 +23,9 @@
 // reprogrammed; fused_program() runs "forces" in place of the four force steps (fewer launches
 // and memory passes — on PoCL it measured ~8% slower at 64k spheres, docs/benchmarks.md, so it
 // is not the default). Both give identical bits (tests/simulators/dem/dem_simulator_test.cpp).
+// fast_program() runs the whole step as one vectorised kernel over a structure-of-arrays state
+// (dem_fast_step.hpp, docs/dem.md "The fast program"); same bits as the thesis program on PoCL
+// (tests/simulators/dem/dem_fast_step_test.cpp), several times the throughput.
 //
 // CPU reference: dem_reference.hpp. Kernels: kernels/dem/dem.cl,
 // kernels/integrators/velocity_verlet.cl, kernels/broadphase/uniform_grid.cl.
@@ -30,15 +33,17 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "broadphase/broadphase.hpp"
-#include "broadphase/skin_tracker.hpp"
+#include "broadphase/rebuild_policy.hpp"
 #include "integrators/velocity_verlet.hpp"
 #include "libcompute/runtime/opencl/context.hpp"
 #include "libcompute/runtime/simulator/simulator.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
+#include "libcompute/simulators/dem/dem_fast_step.hpp"
 
 namespace viper::dem {
 
@@ -46,12 +51,16 @@ struct DemOptions {
     std::string broadphase = "uniform_grid";
     std::string spheres = kSpheres;  // group names in every data set
     std::string walls = kWalls;
-    // Verlet skin as a fraction of the largest radius: lists hold pairs within
-    // R_i + R_j + skin and are rebuilt only when some sphere moved more than skin/2.
-    float skin_fraction = 0.2f;
+    // When the neighbour search is rebuilt and with which offset (Verlet skin, a fraction of the
+    // largest radius); unset: the method's default_rebuild_policy (broadphase/rebuild_policy.hpp).
+    std::optional<RebuildPolicy> rebuild;
     // Evaluate forces at the initial state before the first step. A restart from a checkpoint
     // turns this off: the checkpoint holds the forces of the interrupted run.
     bool prime_forces = true;
+    // The control sequence to start with: "thesis", "fused" or "fast" (program_named()), and
+    // the spheres per work-item of the fast program (8 or 16).
+    std::string program = "thesis";
+    unsigned fast_step_width = 16;
 };
 
 class DemSimulator final : public Simulator {
@@ -62,6 +71,9 @@ class DemSimulator final : public Simulator {
     // The control sequences (names of registered steps) this simulator can run.
     static std::vector<std::string> fused_program();
     static std::vector<std::string> thesis_program();
+    static std::vector<std::string> fast_program();
+    // "thesis", "fused" or "fast"; anything else throws Error naming the known programs.
+    static std::vector<std::string> program_named(const std::string& name);
 
     // Copies the active data set's device state into its host attributes. From the simulator
     // thread, or while no thread runs.
@@ -76,6 +88,9 @@ class DemSimulator final : public Simulator {
     const Broadphase& broadphase() const { return *broadphase_; }
     // Neighbour-list builds so far (with a skin, far fewer than steps).
     std::uint64_t neighbour_builds() const { return neighbour_builds_; }
+    const RebuildSchedule& rebuild_schedule() const { return rebuild_; }
+    // The fast program's driver once it has run (else null), for its diagnostics.
+    const DemFastStep* fast_step_driver() const { return fast_.get(); }
     // Spheres whose centre was outside [domain_min, domain_max] at the last check.
     std::uint32_t spheres_outside_domain() const { return spheres_outside_; }
     ComputeContext& context() { return context_; }
@@ -105,20 +120,25 @@ class DemSimulator final : public Simulator {
     void forces();
     void advance_velocities();
     void check_for_failures();
+    [[noreturn]] void report_failure(std::uint32_t sphere, std::uint32_t failure);
+    FastStepBinding fast_binding() const;
+    void fast_step();
+    void leave_fast_step();  // the data model gets the fast step's state, other steps may run
 
     ComputeContext& context_;
     DemOptions options_;
     VelocityVerlet integrator_;
     std::unique_ptr<Broadphase> broadphase_;
-    SkinTracker skin_;
+    RebuildSchedule rebuild_;
     std::uint64_t neighbour_builds_ = 0;
     KernelId sphere_kernel_, wall_kernel_, gravity_kernel_, check_kernel_, forces_kernel_;
     BufferId check_status_ = kNoBuffer;
     std::uint32_t spheres_outside_ = 0;
     BufferId pair_table_ = kNoBuffer;
     std::unique_ptr<Bound> bound_;
-    bool rebind_ = false;   // groups resized, data set switched or reset
-    bool reprime_ = false;  // forces must be evaluated again (switch, reset)
+    std::unique_ptr<DemFastStep> fast_;  // built on the first fast step
+    bool rebind_ = false;                // groups resized, data set switched or reset
+    bool reprime_ = false;               // forces must be evaluated again (switch, reset)
     std::uint64_t steps_ = 0;
     double time_ = 0;
 };

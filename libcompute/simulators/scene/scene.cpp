@@ -119,6 +119,7 @@ class Builder {
     void read_planes(const JsonNode& node, DataSet& data_set, const SetState& state);
     void read_group(const JsonNode& node, DataSet& data_set, SetState& state);
     void read_run(const JsonNode& node);
+    void read_broadphase(const JsonNode& node, BroadphaseChoice& choice);
     void check_time_step(DataSet& data_set, const SetState& state);
 
     std::uint32_t material(const JsonNode& node, const SetState& state) const;
@@ -745,11 +746,50 @@ DataSet Builder::build_data_set(const JsonNode& node, SetState& state) {
     return std::move(*built);
 }
 
+void Builder::read_broadphase(const JsonNode& node, BroadphaseChoice& choice) {
+    node.check_keys({"method", "rebuild", "offset", "max_speed"}, "run.broadphase");
+    if (const auto method = node.find("method")) {
+        choice.method = method->string();
+        const auto names = broadphase_names();
+        if (std::find(names.begin(), names.end(), *choice.method) == names.end()) {
+            method->fail("unknown method '" + *choice.method +
+                         "' (known: " + broadphase_name_list() + ")");
+        }
+    }
+    if (const auto rule = node.find("rebuild")) {
+        choice.rebuild.rule = at_node(*rule, [&] { return parse_rebuild_rule(rule->string()); });
+    }
+    if (const auto offset = node.find("offset")) {
+        choice.rebuild.offset_fraction = offset->float_value();
+        if (!(*choice.rebuild.offset_fraction >= 0)) {
+            offset->fail("must be >= 0 (a fraction of the largest radius)");
+        }
+    }
+    if (const auto speed = node.find("max_speed")) {
+        choice.rebuild.max_speed = speed->float_value();
+        if (!(*choice.rebuild.max_speed > 0)) {
+            speed->fail("must be > 0 (m/s)");
+        }
+    }
+    if (choice.rebuild.rule == RebuildRule::fixed_skip && !choice.rebuild.max_speed) {
+        node.fail("rebuild 'fixed_skip' needs 'max_speed' (the thesis's v_max, m/s)");
+    }
+}
+
 void Builder::read_run(const JsonNode& node) {
-    node.check_keys({"steps", "output", "checkpoint"}, "run");
+    node.check_keys({"steps", "output", "checkpoint", "broadphase", "program"}, "run");
     RunSettings& run = scene_.run;
     if (const auto steps = node.find("steps")) {
         run.steps = steps->count();
+    }
+    if (const auto broadphase = node.find("broadphase")) {
+        read_broadphase(*broadphase, run.broadphase);
+    }
+    if (const auto program = node.find("program")) {
+        run.program = program->string();
+        if (*run.program != "thesis" && *run.program != "fused" && *run.program != "fast") {
+            program->fail("unknown program '" + *run.program + "' (thesis, fused, fast)");
+        }
     }
     if (const auto output = node.find("output")) {
         output->check_keys({"format", "every", "directory", "binary"}, "run.output");

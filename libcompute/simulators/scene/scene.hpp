@@ -25,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "broadphase/rebuild_policy.hpp"
 #include "libcompute/runtime/data/data_set.hpp"
 
 namespace viper::scene {
@@ -58,8 +59,15 @@ struct CheckpointSettings {
     std::uint64_t every = 0;  // steps between checkpoints (0: only when asked)
     std::string path;         // file written (atomically replaced)
 };
+// "run.broadphase": the neighbour search and when it is rebuilt (docs/scene-format.md).
+struct BroadphaseChoice {
+    std::optional<std::string> method;  // a name of broadphase_names()
+    RebuildOverrides rebuild;           // over the method's default_rebuild_policy
+};
 struct RunSettings {
     std::optional<std::uint64_t> steps;
+    BroadphaseChoice broadphase;
+    std::optional<std::string> program;  // "thesis", "fused", "fast" (DemSimulator programs)
     std::optional<OutputSettings> output;
     std::optional<CheckpointSettings> checkpoint;
 };

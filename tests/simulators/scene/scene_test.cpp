@@ -311,6 +311,24 @@ TEST(Scene, RunSettings) {
     EXPECT_EQ(scene.run.checkpoint->path, "c.ckp");
 }
 
+TEST(Scene, RunBroadphaseChoosesTheMethodAndOverridesItsRebuildPolicy) {
+    std::string json = scene_with_groups("");
+    json.replace(json.rfind('}'), 1,
+                 R"(, "run": { "broadphase": { "method": "compound", "rebuild": "fixed_skip",
+                    "offset": 0.3, "max_speed": 2.5 } } })");
+    const Scene scene = parse_scene(json, "scene.json");
+    EXPECT_EQ(scene.run.broadphase.method, "compound");
+    const auto policy =
+        with_overrides(default_rebuild_policy("compound"), scene.run.broadphase.rebuild);
+    EXPECT_EQ(policy.rule, RebuildRule::fixed_skip);
+    EXPECT_EQ(policy.offset_fraction, 0.3f);
+    EXPECT_EQ(policy.max_speed, 2.5f);
+    // Nothing given: nothing overridden.
+    const Scene plain = parse_scene(scene_with_groups(""), "scene.json");
+    EXPECT_FALSE(plain.run.broadphase.method.has_value());
+    EXPECT_FALSE(plain.run.broadphase.rebuild.rule.has_value());
+}
+
 TEST(Scene, WarnsWhenTheTimeStepIsTooLargeForTheContacts) {
     std::string json = scene_with_groups(
         R"({ "radius": 0.5, "generator": { "type": "single", "position": [1, 1, 1] } })");
@@ -535,6 +553,18 @@ std::vector<BadScene> bad_scenes() {
               "run": { "output": { "format": "pdb" } } })",
          "scene.json: run.output.format: unknown output format 'pdb' (valid: vtp, lammps, xyz, "
          "csv; also vtk, dump, extxyz)"},
+        {"unknown broad phase",
+         R"({ "version": 1, "datasets": [ { "name": "a" } ],
+              "run": { "broadphase": { "method": "octree" } } })",
+         "scene.json: run.broadphase.method: unknown method 'octree' (known: binning, …"},
+        {"fixed skip without a speed limit",
+         R"({ "version": 1, "datasets": [ { "name": "a" } ],
+              "run": { "broadphase": { "rebuild": "fixed_skip" } } })",
+         "scene.json: run.broadphase: rebuild 'fixed_skip' needs 'max_speed'…"},
+        {"unknown rebuild rule",
+         R"({ "version": 1, "datasets": [ { "name": "a" } ],
+              "run": { "broadphase": { "rebuild": "never" } } })",
+         "scene.json: run.broadphase.rebuild: unknown rebuild rule 'never'…"},
         {"no region without a domain",
          R"({ "version": 1, "datasets": [ { "name": "a",
                "materials": [ { "name": "m", "density": 1, "stiffness": 1 } ],

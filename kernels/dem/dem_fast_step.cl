@@ -1,0 +1,595 @@
+/* dem_fast_step.cl — the fast DEM step: one kernel per step over groups of VW consecutive
+ * spheres in explicit vector code (docs/dem.md, "The fast program"; thesis §3.2).
+ *
+ * The thesis program runs the velocity Verlet step of docs/dem.md as eight kernels over float4
+ * arrays of structures. PoCL does not vectorise float4 code across work-items, so here one
+ * work-item owns VW (8 or 16) consecutive spheres, each lane of a floatVW one sphere, and the
+ * device state is a structure of arrays (one float array per component). One kernel per step:
+ *
+ *   fast_step:  reads P(n+1) = (x(n+1), v(n+1/2), w(n+1/2)) of all spheres and q(n), and
+ *     1. F, T = contacts at x(n+1) (neighbours, then the group's walls) + m g + F_ext
+ *     2. v(n+1) = v(n+1/2) + dt/2 F/m, w likewise                      (step 6 of step n+1)
+ *     3. guards on x(n+1), v(n+1), max_overlap                         ("check for failures")
+ *     4. v(n+3/2) = v(n+1) + dt/2 F/m; x(n+2) = x(n+1) + dt v(n+3/2)   (step 1 of step n+2)
+ *     5. the skin rule on x(n+2): sets the rebuild flag
+ *     6. q(n+1) = rot(w(n+1/2) dt) q(n), in place                      (step 1 of step n+1)
+ *   and writes P(n+2) to the other buffer of a ping-pong pair. F, T and max_overlap stay in
+ *   registers; fast_step with forces_only evaluates step 1 again on P(n+1) for fast_exit.
+ *
+ * The operations and their order are those of kernels/dem/dem.cl, contact_model.h and
+ * integrators/velocity_verlet.cl per component, with FP_CONTRACT OFF, so a lane computes what
+ * the thesis program computes for its sphere (tests/simulators/dem/dem_fast_step_test.cpp
+ * checks the bits). A lane's contacts are summed in the order of its neighbour list (ascending
+ * j), then its group's walls in ascending order: a gather, no atomics, repeatable bit for bit.
+ * Lanes without a contact are masked (select), never branched on. Neighbours are loaded either
+ * by offset lists (one vector load per array and offset d = j - i shared by the group: spheres
+ * in spatial order) or lane by lane from the per-lane lists (fast_group_offsets decides per
+ * group). Walls are a short per-group list (walls a lane can reach before the next rebuild),
+ * made with the neighbour lists, so the six walls of a box cost nothing inside.
+ *
+ * fast_enter converts the data model's float4 arrays (state after step n) into P(n+1);
+ * fast_exit converts P(n+1) and the result back (state after step n+1); fast_prepare_lists
+ * writes the positions the broad phase reads and the group wall lists.
+ * Layout: see AT() below; padding lanes have zero radius, zero dt/2m and never touch anything.
+ * Host driver: libcompute/simulators/dem/dem_fast_step.hpp. Reference: the thesis program
+ * (dem.cl, velocity_verlet.cl) and libcompute/simulators/dem/dem_reference.hpp.
+ */
+#include "common/compensated.h" /* also sets FP_CONTRACT OFF */
+#include "common/quaternion.h"
+#include "common/viper_shared.h"
+
+#ifndef VW
+#define VW 8
+#endif
+
+#if VW == 16
+typedef float16 vfloat;
+typedef int16 vint;
+typedef uint16 vuint;
+#define VLOAD vload16
+#define VSTORE vstore16
+#define convert_vuint convert_uint16
+#define LANE_IDS ((vuint)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
+#define GATHER(a, j)                                                                       \
+    ((vfloat)(a[(j).s0], a[(j).s1], a[(j).s2], a[(j).s3], a[(j).s4], a[(j).s5], a[(j).s6], \
+              a[(j).s7], a[(j).s8], a[(j).s9], a[(j).sa], a[(j).sb], a[(j).sc], a[(j).sd], \
+              a[(j).se], a[(j).sf]))
+#define GATHER_U(a, j)                                                                    \
+    ((vuint)(a[(j).s0], a[(j).s1], a[(j).s2], a[(j).s3], a[(j).s4], a[(j).s5], a[(j).s6], \
+             a[(j).s7], a[(j).s8], a[(j).s9], a[(j).sa], a[(j).sb], a[(j).sc], a[(j).sd], \
+             a[(j).se], a[(j).sf]))
+#define GATHER_FIELD(a, j, f)                                                               \
+    ((vfloat)(a[(j).s0].f, a[(j).s1].f, a[(j).s2].f, a[(j).s3].f, a[(j).s4].f, a[(j).s5].f, \
+              a[(j).s6].f, a[(j).s7].f, a[(j).s8].f, a[(j).s9].f, a[(j).sa].f, a[(j).sb].f, \
+              a[(j).sc].f, a[(j).sd].f, a[(j).se].f, a[(j).sf].f))
+inline uint max_lane(vuint c) {
+    const uint8 a = max(c.lo, c.hi);
+    const uint4 b = max(a.lo, a.hi);
+    const uint2 d = max(b.lo, b.hi);
+    return max(d.x, d.y);
+}
+#elif VW == 8
+typedef float8 vfloat;
+typedef int8 vint;
+typedef uint8 vuint;
+#define VLOAD vload8
+#define VSTORE vstore8
+#define convert_vuint convert_uint8
+#define LANE_IDS ((vuint)(0, 1, 2, 3, 4, 5, 6, 7))
+#define GATHER(a, j)                                                                       \
+    ((vfloat)(a[(j).s0], a[(j).s1], a[(j).s2], a[(j).s3], a[(j).s4], a[(j).s5], a[(j).s6], \
+              a[(j).s7]))
+#define GATHER_U(a, j)                                                                    \
+    ((vuint)(a[(j).s0], a[(j).s1], a[(j).s2], a[(j).s3], a[(j).s4], a[(j).s5], a[(j).s6], \
+             a[(j).s7]))
+#define GATHER_FIELD(a, j, f)                                                               \
+    ((vfloat)(a[(j).s0].f, a[(j).s1].f, a[(j).s2].f, a[(j).s3].f, a[(j).s4].f, a[(j).s5].f, \
+              a[(j).s6].f, a[(j).s7].f))
+inline uint max_lane(vuint c) {
+    const uint4 b = max(c.lo, c.hi);
+    const uint2 d = max(b.lo, b.hi);
+    return max(d.x, d.y);
+}
+#else
+#error "VW must be 8 or 16"
+#endif
+
+/* The SoA arrays of each buffer (AT() below gives element i of array a). */
+/* clang-format off */
+enum {
+    S_HX, S_HY, S_HZ, /* position, high part */
+    S_LX, S_LY, S_LZ, /* position, low part */
+    S_VX, S_VY, S_VZ, /* velocity (half step) */
+    S_WX, S_WY, S_WZ, /* angular velocity (half step) */
+    S_SX, S_SY, S_SZ, /* spin lever R w, as the contact model forms it (read by neighbours) */
+    STATE_ARRAYS
+};
+/* clang-format on */
+/* Orientations are updated in place (no neighbour reads them), one step behind: the step
+ * kernel turns q(n) into q(n+1) with w(n+1/2), so they always belong to the last full step. */
+enum { O_QX, O_QY, O_QZ, O_QW, ORIENTATION_ARRAYS };
+enum { P_RADIUS, P_MASS, P_HALF_DT_OVER_MASS, P_HALF_DT_OVER_INERTIA, PROPERTY_ARRAYS };
+enum { R_FX, R_FY, R_FZ, R_TX, R_TY, R_TZ, R_MAX_OVERLAP, RESULT_ARRAYS };
+enum { B_HX, B_HY, B_HZ, B_LX, B_LY, B_LZ, BUILT_ARRAYS };
+/* status (statuses + 4 slot): [0] ~(lowest failing sphere) (0: none), [1] 1 non-finite |
+ * 2 overlap, [2] spheres outside the domain, [3] lists must be rebuilt. Steps alternate
+ * between two slots and each clears the other one for the next, so the host never has to. */
+
+/* Element i of array a of a SoA buffer. `pitch` = VW + (spheres rounded up to VW) + VW: the
+ * VW-element margins on both sides keep the vector loads at first + d of the offset lists
+ * (below) inside the buffer; only listed lanes use what they load. */
+#define AT(a, i) ((size_t)(a)*pitch + (size_t)(VW + (int)(i)))
+#define LOADV(buffer, array) VLOAD(0, (buffer) + AT(array, first))
+#define STOREV(value, buffer, array) VSTORE((value), 0, (buffer) + AT(array, first))
+/* group_offsets[g]: count of offset entries, or GATHER_LISTS: use the per-lane lists */
+#define GATHER_LISTS 0xFFFFFFFFu
+
+/* contact_model.h's add_contact, per lane, for the lanes in `active` (others unchanged). */
+inline void add_contacts(vfloat nx, vfloat ny, vfloat nz, vfloat overlap, vfloat vx, vfloat vy,
+                         vfloat vz, vfloat lx, vfloat ly, vfloat lz, vfloat radius_i, vfloat kn,
+                         vfloat cn, vfloat ct, vfloat mu, vint active, vfloat* fx, vfloat* fy,
+                         vfloat* fz, vfloat* tx, vfloat* ty, vfloat* tz) {
+    const vfloat normal_speed = vx * nx + vy * ny + vz * nz;
+    const vfloat normal_force = fmax((vfloat)(0.0f), kn * overlap - cn * normal_speed);
+    /* slip = v_rel - normal_speed n - lever x n */
+    const vfloat sx = (vx - normal_speed * nx) - (ly * nz - lz * ny);
+    const vfloat sy = (vy - normal_speed * ny) - (lz * nx - lx * nz);
+    const vfloat sz = (vz - normal_speed * nz) - (lx * ny - ly * nx);
+    const vfloat slip_speed = sqrt(sx * sx + sy * sy + sz * sz);
+    const vfloat scale = (-fmin(ct * slip_speed, mu * normal_force)) / slip_speed;
+    const vint slipping = slip_speed > 0.0f;
+    const vfloat gx = select((vfloat)(0.0f), scale * sx, slipping);
+    const vfloat gy = select((vfloat)(0.0f), scale * sy, slipping);
+    const vfloat gz = select((vfloat)(0.0f), scale * sz, slipping);
+    *fx = select(*fx, *fx + (normal_force * nx + gx), active);
+    *fy = select(*fy, *fy + (normal_force * ny + gy), active);
+    *fz = select(*fz, *fz + (normal_force * nz + gz), active);
+    /* torque -= R_i n x tangential */
+    *tx = select(*tx, *tx - radius_i * (ny * gz - nz * gy), active);
+    *ty = select(*ty, *ty - radius_i * (nz * gx - nx * gz), active);
+    *tz = select(*tz, *tz - radius_i * (nx * gy - ny * gx), active);
+}
+
+/* P(n+1) of sphere i from the data model's state after step n (docs/dem.md step 1, exactly as
+ * verlet_advance_positions and verlet_advance_rotations), and its constant properties.
+ * Padding (count <= i < rounded count): zeros, with dt/2m = dt/2I = 0 so it never moves. */
+__kernel void fast_enter(__global const float4* position, __global const float4* position_low,
+                         __global const float4* velocity, __global const float4* angular_velocity,
+                         __global const float4* orientation, __global const float4* force,
+                         __global const float4* torque, __global const float* mass,
+                         __global const float* radius, __global float* state,
+                         __global float* orientations, __global float* properties, const float dt,
+                         const uint count, const uint pitch) {
+    const uint i = get_global_id(0);
+    if (i >= pitch - 2 * VW)
+        return;
+    float4 hi = (float4)(0.0f), lo = (float4)(0.0f), v = (float4)(0.0f), w = (float4)(0.0f);
+    float4 q = (float4)(0.0f, 0.0f, 0.0f, 1.0f);
+    float r = 0.0f, m = 1.0f, half_dt_over_mass = 0.0f, half_dt_over_inertia = 0.0f;
+    if (i < count) {
+        m = mass[i];
+        r = radius[i];
+        const float inertia = 0.4f * m * r * r;
+        half_dt_over_mass = 0.5f * dt / m;
+        half_dt_over_inertia = 0.5f * dt / inertia;
+        v = velocity[i] + half_dt_over_mass * force[i];
+        hi = position[i];
+        lo = position_low[i];
+        compensated_add(&hi, &lo, dt * v);
+        w = angular_velocity[i] + half_dt_over_inertia * torque[i];
+        q = orientation[i]; /* q(n): the first step turns it */
+    }
+    const float values[STATE_ARRAYS] = {hi.x, hi.y, hi.z, lo.x, lo.y,    lo.z,    v.x,    v.y,
+                                        v.z,  w.x,  w.y,  w.z,  r * w.x, r * w.y, r * w.z};
+    for (int a = 0; a < STATE_ARRAYS; ++a)
+        state[AT(a, i)] = values[a];
+    orientations[AT(O_QX, i)] = q.x;
+    orientations[AT(O_QY, i)] = q.y;
+    orientations[AT(O_QZ, i)] = q.z;
+    orientations[AT(O_QW, i)] = q.w;
+    properties[AT(P_RADIUS, i)] = r;
+    properties[AT(P_MASS, i)] = m;
+    properties[AT(P_HALF_DT_OVER_MASS, i)] = half_dt_over_mass;
+    properties[AT(P_HALF_DT_OVER_INERTIA, i)] = half_dt_over_inertia;
+}
+
+/* The data model's state after step n+1 from P(n+1) and the forces at x(n+1) (docs/dem.md
+ * step 6, as verlet_advance_velocities). Writes every attribute the thesis program writes. */
+__kernel void fast_exit(__global const float* state, __global const float* orientations,
+                        __global const float* properties, __global const float* result,
+                        __global float4* position, __global float4* position_low,
+                        __global float4* velocity, __global float4* angular_velocity,
+                        __global float4* orientation, __global float4* force,
+                        __global float4* torque, __global float* max_overlap, const uint count,
+                        const uint pitch) {
+    const uint i = get_global_id(0);
+    if (i >= count)
+        return;
+#define S(a) state[AT(a, i)]
+#define R(a) result[AT(a, i)]
+    const float4 f = (float4)(R(R_FX), R(R_FY), R(R_FZ), 0.0f);
+    const float4 t = (float4)(R(R_TX), R(R_TY), R(R_TZ), 0.0f);
+    const float4 v =
+        (float4)(S(S_VX), S(S_VY), S(S_VZ), 0.0f) + properties[AT(P_HALF_DT_OVER_MASS, i)] * f;
+    const float4 w =
+        (float4)(S(S_WX), S(S_WY), S(S_WZ), 0.0f) + properties[AT(P_HALF_DT_OVER_INERTIA, i)] * t;
+    position[i] = (float4)(S(S_HX), S(S_HY), S(S_HZ), 0.0f);
+    position_low[i] = (float4)(S(S_LX), S(S_LY), S(S_LZ), 0.0f);
+    velocity[i] = (float4)(v.xyz, 0.0f);
+    angular_velocity[i] = (float4)(w.xyz, 0.0f);
+    orientation[i] = (float4)(orientations[AT(O_QX, i)], orientations[AT(O_QY, i)],
+                              orientations[AT(O_QZ, i)], orientations[AT(O_QW, i)]);
+    force[i] = f;
+    torque[i] = t;
+    max_overlap[i] = R(R_MAX_OVERLAP);
+#undef S
+#undef R
+}
+
+/* At a neighbour-list build, per group g of VW spheres:
+ * - the positions the broad phase reads (float4 pairs) and those of the build (skin rule);
+ * - the group's wall list: the walls some lane is closer to than R + skin; with the rebuild at
+ *   a displacement of skin/2 no other wall can touch a lane before the next build.
+ *   group_walls[g * (wall_count + 1)] is the count, the indices follow in ascending order.
+ * Positions only: the broad phase runs after this kernel. */
+__kernel void fast_prepare_lists(__global const float* state, __global const float* properties,
+                                 __global float4* position, __global float4* position_low,
+                                 __global float* built, __global const float4* wall_point,
+                                 __global const float4* wall_normal, __global uint* group_walls,
+                                 const uint wall_count, const float skin, const uint count,
+                                 const uint pitch) {
+    const uint g = get_global_id(0);
+    if (g * VW >= pitch - 2 * VW)
+        return;
+    const uint first = g * VW;
+    const vfloat hx = LOADV(state, S_HX), hy = LOADV(state, S_HY), hz = LOADV(state, S_HZ);
+    const vfloat lx = LOADV(state, S_LX), ly = LOADV(state, S_LY), lz = LOADV(state, S_LZ);
+    const vfloat r = LOADV(properties, P_RADIUS);
+    STOREV(hx, built, B_HX);
+    STOREV(hy, built, B_HY);
+    STOREV(hz, built, B_HZ);
+    STOREV(lx, built, B_LX);
+    STOREV(ly, built, B_LY);
+    STOREV(lz, built, B_LZ);
+    for (uint l = 0; l < VW && first + l < count; ++l) {
+        const uint i = first + l;
+        position[i] = (float4)(state[AT(S_HX, i)], state[AT(S_HY, i)], state[AT(S_HZ, i)], 0.0f);
+        position_low[i] =
+            (float4)(state[AT(S_LX, i)], state[AT(S_LY, i)], state[AT(S_LZ, i)], 0.0f);
+    }
+    const vint live = ((vuint)(first) + LANE_IDS) < (vuint)(count);
+    __global uint* list = group_walls + (size_t)g * (wall_count + 1);
+    uint n = 0;
+    for (uint k = 0; k < wall_count; ++k) {
+        const float4 p = wall_point[k], nrm = wall_normal[k];
+        const vfloat height =
+            ((hx - p.x) + lx) * nrm.x + ((hy - p.y) + ly) * nrm.y + ((hz - p.z) + lz) * nrm.z;
+        /* NaN positions keep the wall (the guard reports them). */
+        if (any(live & !(height - r >= skin)))
+            list[1 + n++] = k;
+    }
+    list[0] = n;
+}
+
+/* After the broad phase, per group g: the group's offset list, the distinct d = j - i over its
+ * lanes' neighbour lists in ascending order, each with the bit mask of the lanes that list
+ * j = i + d. When the spheres are stored in spatial order (lattices, generated packings) a
+ * group has few distinct offsets and the step loads neighbours with one contiguous vector load
+ * per array instead of VW scalar loads. More than twice the longest list: GATHER_LISTS. */
+__kernel void fast_group_offsets(__global const uint* neighbour_counts,
+                                 __global const uint* neighbours, const uint neighbour_capacity,
+                                 __global uint* group_offsets, const uint offset_capacity,
+                                 const uint count, const uint pitch) {
+    const uint g = get_global_id(0);
+    if (g * VW >= pitch - 2 * VW)
+        return;
+    const uint first = g * VW;
+    uint next[VW], end[VW];
+    uint longest = 0;
+    for (uint l = 0; l < VW; ++l) {
+        next[l] = 0;
+        end[l] = first + l < count ? min(neighbour_counts[first + l], neighbour_capacity) : 0;
+        longest = max(longest, end[l]);
+    }
+    /* A vector load per offset pays when there are not many more offsets than list entries of
+     * one lane; per-lane gathers cost about VW/4 vector loads each (measured on PoCL). */
+    const uint capacity = min(offset_capacity, 2 * longest);
+    /* entries: [0] count, then (offset, lane bits) pairs */
+    __global uint* entries = group_offsets + (size_t)g * (1 + 2 * offset_capacity);
+    uint n = 0;
+    for (;;) {
+        int best = INT_MAX;
+        int any_left = 0;
+        for (uint l = 0; l < VW; ++l) {
+            if (next[l] >= end[l])
+                continue;
+            const uint i = first + l;
+            const int d = (int)neighbours[(size_t)i * neighbour_capacity + next[l]] - (int)i;
+            best = min(best, d);
+            any_left = 1;
+        }
+        if (!any_left)
+            break;
+        if (n == capacity) {
+            n = GATHER_LISTS;
+            break;
+        }
+        uint bits = 0;
+        for (uint l = 0; l < VW; ++l) {
+            if (next[l] >= end[l])
+                continue;
+            const uint i = first + l;
+            const int d = (int)neighbours[(size_t)i * neighbour_capacity + next[l]] - (int)i;
+            if (d == best) {
+                bits |= 1u << l;
+                ++next[l];
+            }
+        }
+        entries[1 + 2 * n] = as_uint(best);
+        entries[2 + 2 * n] = bits;
+        ++n;
+    }
+    entries[0] = n;
+}
+
+/* The state of a group's lanes that their contacts need. */
+typedef struct {
+    vfloat hx, hy, hz, lx, ly, lz, vx, vy, vz, sx, sy, sz, r;
+    vuint pair_row; /* material * material_count */
+} lanes_state;
+
+/* Per lane, the contact with one neighbour j (its state in the *j arguments), for the lanes in
+ * `listed`: dem.cl's gather_sphere_contacts body, operation for operation. */
+inline void sphere_contacts(const lanes_state* s, vint listed, vfloat hjx, vfloat hjy, vfloat hjz,
+                            vfloat ljx, vfloat ljy, vfloat ljz, vfloat vjx, vfloat vjy, vfloat vjz,
+                            vfloat sjx, vfloat sjy, vfloat sjz, vfloat rj, vuint material_j,
+                            __global const float4* pairs, int one_material, vfloat* fx, vfloat* fy,
+                            vfloat* fz, vfloat* tx, vfloat* ty, vfloat* tz, vfloat* worst) {
+    const vfloat dx = (s->hx - hjx) + (s->lx - ljx);
+    const vfloat dy = (s->hy - hjy) + (s->ly - ljy);
+    const vfloat dz = (s->hz - hjz) + (s->lz - ljz);
+    const vfloat squared = dx * dx + dy * dy + dz * dz;
+    const vfloat reach = s->r + rj;
+    /* Cheap test first: sqrt(squared) < reach needs squared < reach² (a margin of 1e-4 covers
+     * the roundings); most listed neighbours are not touching. */
+    if (!any(listed & (squared < reach * reach * 1.0001f)))
+        return;
+    const vfloat distance = sqrt(squared);
+    const vfloat overlap = reach - distance;
+    const vint active = listed & (overlap > 0.0f) & (distance != 0.0f);
+    if (!any(active))
+        return; /* no lane touches this neighbour */
+    vfloat kn, cn, ct, mu;
+    if (one_material) {
+        const float4 p = pairs[0];
+        kn = (vfloat)(p.x), cn = (vfloat)(p.y), ct = (vfloat)(p.z), mu = (vfloat)(p.w);
+    } else {
+        const vuint p = s->pair_row + material_j;
+        kn = GATHER_FIELD(pairs, p, x), cn = GATHER_FIELD(pairs, p, y);
+        ct = GATHER_FIELD(pairs, p, z), mu = GATHER_FIELD(pairs, p, w);
+    }
+    add_contacts(dx / distance, dy / distance, dz / distance, overlap, s->vx - vjx, s->vy - vjy,
+                 s->vz - vjz, s->sx + sjx, s->sy + sjy, s->sz + sjz, s->r, kn, cn, ct, mu, active,
+                 fx, fy, fz, tx, ty, tz);
+    *worst = select(*worst, fmax(*worst, overlap / fmin(s->r, rj)), active);
+}
+
+/* One step, per group of VW spheres (see the top of the file). forces_only: only step 1, with
+ * F, T and max_overlap written to `result` (for fast_exit); nothing else is touched. */
+__kernel void fast_step(__global const float* state, __global float* next_state,
+                        __global float* orientations, __global const float* properties,
+                        __global const uint* material, __global const uint* neighbour_counts,
+                        __global const uint* neighbours, const uint neighbour_capacity,
+                        __global const uint* group_offsets, const uint offset_capacity,
+                        __global const float4* wall_point, __global const float4* wall_normal,
+                        __global const uint* wall_material, __global const uint* group_walls,
+                        __global const float4* pairs, __global float* result,
+                        __global const float* built, __global uint* statuses, const uint slot,
+                        const vp_dem_params params, const float4 domain_min,
+                        const float4 domain_max, const float max_overlap_ratio,
+                        const float half_skin, const uint pitch, const int forces_only) {
+    const uint g = get_global_id(0);
+    if (g * VW >= pitch - 2 * VW)
+        return;
+    const uint first = g * VW;
+    const uint count = params.sphere_count;
+    const vuint self = (vuint)(first) + LANE_IDS;
+    const vint live = self < (vuint)(count);
+    const int one_material = params.material_count == 1;
+    __global uint* status = statuses + 4 * slot;
+    if (g == 0 && !forces_only) {
+        __global uint* next_status = statuses + 4 * (1 - slot);
+        next_status[0] = next_status[1] = next_status[2] = next_status[3] = 0;
+    }
+
+    lanes_state s;
+    s.hx = LOADV(state, S_HX), s.hy = LOADV(state, S_HY), s.hz = LOADV(state, S_HZ);
+    s.lx = LOADV(state, S_LX), s.ly = LOADV(state, S_LY), s.lz = LOADV(state, S_LZ);
+    s.vx = LOADV(state, S_VX), s.vy = LOADV(state, S_VY), s.vz = LOADV(state, S_VZ);
+    s.r = LOADV(properties, P_RADIUS);
+    /* w(n+1/2); the own lever R w is formed here (the same product the neighbours load) */
+    const vfloat wx = LOADV(state, S_WX), wy = LOADV(state, S_WY), wz = LOADV(state, S_WZ);
+    s.sx = s.r * wx, s.sy = s.r * wy, s.sz = s.r * wz;
+    s.pair_row = VLOAD(0, material + VW + first) * params.material_count;
+
+    vfloat fx = (vfloat)(0.0f), fy = (vfloat)(0.0f), fz = (vfloat)(0.0f);
+    vfloat tx = (vfloat)(0.0f), ty = (vfloat)(0.0f), tz = (vfloat)(0.0f);
+    vfloat worst = (vfloat)(0.0f);
+
+    /* ---- sphere contacts, each lane in the order of its own list (ascending j) ---- */
+    __global const uint* offsets = group_offsets + (size_t)g * (1 + 2 * offset_capacity);
+    const uint offset_count = offsets[0];
+    if (offset_count != GATHER_LISTS) {
+        /* spatially ordered: neighbours i + d for all lanes, one vector load per array */
+        for (uint e = 0; e < offset_count; ++e) {
+            const int j = (int)first + as_int(offsets[1 + 2 * e]); /* lane 0's, >= 1 - VW */
+            const vint listed = (((vuint)(offsets[2 + 2 * e]) >> LANE_IDS) & 1u) != 0u;
+#define NEIGHBOURS(buffer, array) VLOAD(0, (buffer) + AT(array, j))
+            sphere_contacts(&s, listed, NEIGHBOURS(state, S_HX), NEIGHBOURS(state, S_HY),
+                            NEIGHBOURS(state, S_HZ), NEIGHBOURS(state, S_LX),
+                            NEIGHBOURS(state, S_LY), NEIGHBOURS(state, S_LZ),
+                            NEIGHBOURS(state, S_VX), NEIGHBOURS(state, S_VY),
+                            NEIGHBOURS(state, S_VZ), NEIGHBOURS(state, S_SX),
+                            NEIGHBOURS(state, S_SY), NEIGHBOURS(state, S_SZ),
+                            NEIGHBOURS(properties, P_RADIUS), VLOAD(0, material + (VW + j)), pairs,
+                            one_material, &fx, &fy, &fz, &tx, &ty, &tz, &worst);
+#undef NEIGHBOURS
+        }
+    } else {
+        /* lane l takes the k-th entry of its own list */
+        const vuint counts = select((vuint)(0),
+                                    min(GATHER_U(neighbour_counts, min(self, (vuint)(count - 1))),
+                                        (vuint)(neighbour_capacity)),
+                                    convert_vuint(live));
+        const uint longest = max_lane(counts);
+        const vuint row = self * neighbour_capacity;
+        for (uint k = 0; k < longest; ++k) {
+            const vint listed = (vuint)(k) < counts;
+            const vuint entry = select((vuint)(0), row + k, convert_vuint(listed));
+            const vuint j = select(self, GATHER_U(neighbours, entry), convert_vuint(listed)) + VW;
+#define NEIGHBOURS(buffer, array) GATHER((buffer), j + (array)*pitch)
+            sphere_contacts(
+                &s, listed, NEIGHBOURS(state, S_HX), NEIGHBOURS(state, S_HY),
+                NEIGHBOURS(state, S_HZ), NEIGHBOURS(state, S_LX), NEIGHBOURS(state, S_LY),
+                NEIGHBOURS(state, S_LZ), NEIGHBOURS(state, S_VX), NEIGHBOURS(state, S_VY),
+                NEIGHBOURS(state, S_VZ), NEIGHBOURS(state, S_SX), NEIGHBOURS(state, S_SY),
+                NEIGHBOURS(state, S_SZ), NEIGHBOURS(properties, P_RADIUS), GATHER_U(material, j),
+                pairs, one_material, &fx, &fy, &fz, &tx, &ty, &tz, &worst);
+#undef NEIGHBOURS
+        }
+    }
+
+    /* ---- walls of this group (ascending): each wall's data is the same for all lanes ---- */
+    __global const uint* walls = group_walls + (size_t)g * (params.wall_count + 1);
+    const uint wall_entries = walls[0];
+    for (uint e = 0; e < wall_entries; ++e) {
+        const uint k = walls[1 + e];
+        const float4 p = wall_point[k], n = wall_normal[k];
+        const vfloat height =
+            ((s.hx - p.x) + s.lx) * n.x + ((s.hy - p.y) + s.ly) * n.y + ((s.hz - p.z) + s.lz) * n.z;
+        const vfloat overlap = s.r - height;
+        const vint active = live & (overlap > 0.0f);
+        if (!any(active))
+            continue;
+        vfloat kn, cn, ct, mu;
+        if (one_material) {
+            const float4 p0 = pairs[0];
+            kn = (vfloat)(p0.x), cn = (vfloat)(p0.y), ct = (vfloat)(p0.z), mu = (vfloat)(p0.w);
+        } else {
+            const vuint pi = s.pair_row + (vuint)(wall_material[k]);
+            kn = GATHER_FIELD(pairs, pi, x), cn = GATHER_FIELD(pairs, pi, y);
+            ct = GATHER_FIELD(pairs, pi, z), mu = GATHER_FIELD(pairs, pi, w);
+        }
+        add_contacts((vfloat)(n.x), (vfloat)(n.y), (vfloat)(n.z), overlap, s.vx, s.vy, s.vz, s.sx,
+                     s.sy, s.sz, s.r, kn, cn, ct, mu, active, &fx, &fy, &fz, &tx, &ty, &tz);
+        worst = select(worst, fmax(worst, overlap / s.r), active);
+    }
+
+    /* ---- m g + F_ext, then the closing half kick of step n+1 ---- */
+    const vfloat m = LOADV(properties, P_MASS);
+    fx = fx + (m * params.gravity.x + params.external_force.x);
+    fy = fy + (m * params.gravity.y + params.external_force.y);
+    fz = fz + (m * params.gravity.z + params.external_force.z);
+    if (forces_only) {
+        /* F(n+1), T(n+1), max_overlap for fast_exit: recomputed from P(n+1) when the state goes
+         * back to the data model, so the steps themselves never store them. */
+        STOREV(fx, result, R_FX);
+        STOREV(fy, result, R_FY);
+        STOREV(fz, result, R_FZ);
+        STOREV(tx, result, R_TX);
+        STOREV(ty, result, R_TY);
+        STOREV(tz, result, R_TZ);
+        STOREV(worst, result, R_MAX_OVERLAP);
+        return;
+    }
+    const vfloat hm = LOADV(properties, P_HALF_DT_OVER_MASS);
+    const vfloat hI = LOADV(properties, P_HALF_DT_OVER_INERTIA);
+    const vfloat v1x = s.vx + hm * fx, v1y = s.vy + hm * fy, v1z = s.vz + hm * fz;
+    const vfloat w1x = wx + hI * tx, w1y = wy + hI * ty, w1z = wz + hI * tz;
+
+    /* ---- guards on step n+1 (dem_check) ---- */
+    {
+        const vfloat xx = s.hx + s.lx, xy = s.hy + s.ly, xz = s.hz + s.lz;
+        const vint finite = isfinite(xx) & isfinite(xy) & isfinite(xz) & isfinite(v1x) &
+                            isfinite(v1y) & isfinite(v1z);
+        const vint failed = live & (!finite | (worst > max_overlap_ratio));
+        if (any(failed)) {
+            int failed_lanes[VW], finite_lanes[VW];
+            VSTORE(failed, 0, failed_lanes);
+            VSTORE(finite, 0, finite_lanes);
+            for (uint l = 0; l < VW; ++l) {
+                if (!failed_lanes[l])
+                    continue;
+                atomic_max(&status[0], ~(first + l));
+                atomic_or(&status[1], finite_lanes[l] ? 2u : 1u);
+            }
+        }
+        const vint outside =
+            live & ((xx < domain_min.x) | (xy < domain_min.y) | (xz < domain_min.z) |
+                    (xx > domain_max.x) | (xy > domain_max.y) | (xz > domain_max.z));
+        if (any(outside)) {
+            int outside_lanes[VW];
+            VSTORE(outside, 0, outside_lanes);
+            uint n = 0;
+            for (uint l = 0; l < VW; ++l)
+                n += outside_lanes[l] ? 1u : 0u;
+            atomic_add(&status[2], n);
+        }
+    }
+
+    /* ---- the opening half kick and drift of step n+2 (compensated_add per component) ---- */
+    const float dt = params.dt;
+    const vfloat v2x = v1x + hm * fx, v2y = v1y + hm * fy, v2z = v1z + hm * fz;
+    const vfloat w2x = w1x + hI * tx, w2y = w1y + hI * ty, w2z = w1z + hI * tz;
+#define DRIFT(h, l, v, H, L, BH, BL)                                            \
+    {                                                                           \
+        const vfloat y = dt * (v) + (l);                                        \
+        const vfloat sum = (h) + y;                                             \
+        const vfloat b = sum - (h);                                             \
+        const vfloat e = ((h) - (sum - b)) + (y - b);                           \
+        STOREV(sum, next_state, H);                                             \
+        STOREV(e, next_state, L);                                               \
+        const vfloat moved = (sum - LOADV(built, BH)) + (e - LOADV(built, BL)); \
+        moved2 = moved2 + moved * moved;                                        \
+    }
+    /* the skin rule on x(n+2) (kernels/broadphase/skin.cl): sum of squared displacements */
+    vfloat moved2 = (vfloat)(0.0f);
+    DRIFT(s.hx, s.lx, v2x, S_HX, S_LX, B_HX, B_LX)
+    DRIFT(s.hy, s.ly, v2y, S_HY, S_LY, B_HY, B_LY)
+    DRIFT(s.hz, s.lz, v2z, S_HZ, S_LZ, B_HZ, B_LZ)
+#undef DRIFT
+    if (any(live & (moved2 > half_skin * half_skin)))
+        atomic_or(&status[3], 1u);
+    STOREV(v2x, next_state, S_VX);
+    STOREV(v2y, next_state, S_VY);
+    STOREV(v2z, next_state, S_VZ);
+    STOREV(w2x, next_state, S_WX);
+    STOREV(w2y, next_state, S_WY);
+    STOREV(w2z, next_state, S_WZ);
+    STOREV(s.r * w2x, next_state, S_SX);
+    STOREV(s.r * w2y, next_state, S_SY);
+    STOREV(s.r * w2z, next_state, S_SZ);
+    {
+        /* q(n+1) = quaternion_integrate(q(n), w(n+1/2), dt) per lane; q unchanged where w = 0,
+         * and not even loaded when no lane of the group spins. PoCL's length(float4) sums
+         * pairwise, (x² + y²) + (z² + w²); the renormalisation here does the same. */
+        const vfloat rate = sqrt(wx * wx + wy * wy + wz * wz);
+        const vint spinning = rate != 0.0f;
+        if (any(spinning)) {
+            const vfloat qx = LOADV(orientations, O_QX), qy = LOADV(orientations, O_QY);
+            const vfloat qz = LOADV(orientations, O_QZ), qw = LOADV(orientations, O_QW);
+            const vfloat half_angle = 0.5f * rate * dt;
+            const vfloat sn = sin(half_angle), cs = cos(half_angle);
+            const vfloat ax = sn * (wx / rate), ay = sn * (wy / rate), az = sn * (wz / rate);
+            const vfloat ox = cs * qx + ax * qw + ay * qz - az * qy;
+            const vfloat oy = cs * qy - ax * qz + ay * qw + az * qx;
+            const vfloat oz = cs * qz + ax * qy - ay * qx + az * qw;
+            const vfloat ow = cs * qw - ax * qx - ay * qy - az * qz;
+            const vfloat norm = sqrt((ox * ox + oy * oy) + (oz * oz + ow * ow));
+            STOREV(select(qx, ox / norm, spinning), orientations, O_QX);
+            STOREV(select(qy, oy / norm, spinning), orientations, O_QY);
+            STOREV(select(qz, oz / norm, spinning), orientations, O_QZ);
+            STOREV(select(qw, ow / norm, spinning), orientations, O_QW);
+        }
+    }
+}

@@ -1,0 +1,106 @@
+// dem_fast_step.hpp — host driver of kernels/dem/dem_fast_step.cl: the DEM step as one kernel
+// per step over a structure-of-arrays state in explicit float8/float16 vector code (docs/dem.md,
+// "The fast program"). DemSimulator runs it as the step "fast step" of fast_program().
+//
+// The device state between steps is P(n+1) = (x(n+1), v(n+1/2), w(n+1/2)) in one of two
+// ping-pong buffers (and q(n), updated in place); the data model's float4 buffers are converted at
+// enter() and written back by write_back(), so commands, copy_to_host, outputs and checkpoints see
+// the data model as the thesis program leaves it. Neighbour lists come from any Broadphase, rebuilt
+// by the skin rule of kernels/broadphase/skin.cl (evaluated inside the step kernel). Reference: the
+// thesis program (DemSimulator::thesis_program()), bit for bit on PoCL.
+#pragma once
+
+#include <cstdint>
+
+#include "broadphase/broadphase.hpp"
+#include "kernels/common/viper_shared.h"
+#include "libcompute/runtime/opencl/context.hpp"
+
+namespace viper::dem {
+
+// The data model buffers of the simulated spheres and walls (DemSimulator's bound data set).
+struct FastStepBinding {
+    std::uint32_t spheres = 0, walls = 0;
+    BufferId position, position_low, velocity, angular_velocity, orientation, force, torque;
+    BufferId mass, radius, material, max_overlap;
+    BufferId wall_point, wall_normal, wall_material, pair_table;
+    BroadphaseSettings settings;
+    bool rebuild_every_step = false;  // else by the displacement rule (skin/2)
+};
+
+// What the guards and the skin rule found in one step (dem_check's status, docs/dem.md).
+struct FastStepStatus {
+    static constexpr std::uint32_t kNoFailure = 0xFFFFFFFFu;
+    std::uint32_t failed_sphere = kNoFailure;  // lowest failing sphere
+    std::uint32_t failure = 0;                 // 1: non-finite, 2: overlap
+    std::uint32_t outside_domain = 0;
+    bool rebuilt_lists = false;  // the lists were rebuilt before this step's forces
+};
+
+struct FastStepLimits {
+    Float3 domain_min, domain_max;
+    float max_overlap_ratio = 0.5f;
+};
+
+class DemFastStep {
+  public:
+    // width: spheres per work-item (8 or 16), the vector width of the kernel.
+    DemFastStep(ComputeContext& context, unsigned width);
+    ~DemFastStep();
+    DemFastStep(const DemFastStep&) = delete;
+    DemFastStep& operator=(const DemFastStep&) = delete;
+
+    // Starts from the data model's state after step n: computes P(n+1); the next step()
+    // rebuilds the neighbour lists. The data model is left as it is.
+    void enter(const FastStepBinding& binding, const vp_dem_params& params);
+    bool entered() const { return entered_; }
+    // Forgets the device state (the data model changed or another program runs).
+    void leave() { entered_ = false; }
+
+    // Step n+1: forces at x(n+1), v(n+1), the guards, P(n+2). Reads the status back.
+    FastStepStatus step(const FastStepBinding& binding, const vp_dem_params& params,
+                        const FastStepLimits& limits, Broadphase& broadphase);
+
+    // Writes the state after the last step into the data model's buffers (all attributes the
+    // thesis program writes: position(+low), velocities, orientation, force, torque,
+    // max_overlap). Nothing to do before the first step after enter().
+    void write_back(const FastStepBinding& binding);
+
+    unsigned width() const { return width_; }
+    // Groups of the last list build, and how many of them load their neighbours with vector
+    // loads (offset lists: spheres stored in spatial order) rather than per-lane gathers.
+    // Reads the group lists back from the device (diagnostics, tests).
+    struct GroupCounts {
+        std::uint32_t groups = 0, ordered = 0;
+    };
+    GroupCounts group_counts() const;
+
+  private:
+    void reserve(const FastStepBinding& binding);
+    void prepare_lists(const FastStepBinding& binding, Broadphase& broadphase);
+    void launch_step(const FastStepBinding& binding, const vp_dem_params& params,
+                     const FastStepLimits& limits, const Broadphase& broadphase, int from,
+                     bool forces_only);
+
+    ComputeContext& context_;
+    unsigned width_;
+    KernelId enter_, exit_, prepare_, offsets_, step_;
+    BufferId state_[2] = {kNoBuffer, kNoBuffer};
+    BufferId orientations_ = kNoBuffer, properties_ = kNoBuffer, material_ = kNoBuffer,
+             result_ = kNoBuffer;
+    BufferId built_ = kNoBuffer, group_walls_ = kNoBuffer, group_offsets_ = kNoBuffer;
+    BufferId status_ = kNoBuffer;
+    BufferId list_position_ = kNoBuffer, list_position_low_ = kNoBuffer;
+    std::uint32_t groups_ = 0;           // spheres / width, rounded up
+    std::uint32_t pitch_ = 0;            // floats per SoA array: (groups + 2) * width
+    std::uint32_t offset_capacity_ = 0;  // entries per group offset list
+    int current_ = 0;                    // state_[current_] holds P(n+1)
+    bool entered_ = false, stepped_ = false, rebuild_ = true;
+    struct LastStep {  // what write_back() needs to evaluate the last step's forces again
+        vp_dem_params params{};
+        FastStepLimits limits;
+        const Broadphase* broadphase = nullptr;
+    } last_;
+};
+
+}  // namespace viper::dem
