@@ -2,7 +2,7 @@
 //
 //   build/release/bin/dem_benchmark --benchmark_out=dem.json --benchmark_out_format=json
 //
-// Scenes (the same as bench/peers/lammps_dem.sh runs in LAMMPS):
+// Scenes (bench_scenes.hpp; the same as bench/peers/lammps_dem.sh runs in LAMMPS):
 //   dense:    simple-cubic lattice of touching spheres (R = 0.5, spacing 1.0), ~4.3 contacts per
 //             sphere after settling, under gravity in a box of walls, no neighbour rebuilds needed
 //   agitated: spacing 1.05, fast random velocities, ~0.2 contacts per sphere
@@ -12,59 +12,25 @@
 // Counters: particle_steps_per_second, and ms_per_step_<kernel> from profiling events.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-#include <random>
-
+#include "bench_scenes.hpp"
 #include "libcompute/runtime/opencl/kernel_manager.hpp"
 #include "libcompute/simulators/dem/dem_simulator.hpp"
 
 namespace viper::dem {
 namespace {
 
-// R = 0.5 m, ρ = 1000 kg/m³: m = 523.6 kg, m_eff = 261.8 kg. k = 1e7 N/m keeps the weight of
-// a 64-layer column below 2% overlap; c = 2e4 N·s/m gives ζ ≈ 0.2 (e ≈ 0.5);
-// t_c ≈ π √(m_eff / k) = 1.6e-2 s, so dt = 1e-4 resolves a contact with ~160 steps.
-// The same numbers are in bench/peers/lammps_dem.sh.
-constexpr double kDt = 1e-4;
 // Every case runs the same steps (20 warm-up, then 200 × 10 measured, as the 2000 steps of
 // bench/peers/lammps_dem.sh), so a faster program does not reach later, costlier states of the
 // scene than a slower one (the dense lattice settles into contact, agitated spheres collide and
 // spin up).
 constexpr int kIterations = 200;
-const Material kMaterial{1000.f, 1e7f, 2e4f, 2e4f, 0.5f};
-
-DataSets lattice(std::size_t n, double spacing, double speed) {
-    const auto side = static_cast<std::size_t>(std::ceil(std::cbrt(double(n))));
-    StepParameters parameters;
-    parameters.dt = kDt;
-    const double extent = double(side) * spacing;
-    parameters.domain_min = {0, 0, 0};
-    parameters.domain_max = {extent, extent, extent};
-    DataSets sets;
-    auto& set = make_dem_data_set(sets.add("benchmark"), parameters);
-    add_material(set, kMaterial);
-    add_box_walls(set, {0, 0, 0}, {extent, extent, extent});
-    std::mt19937_64 random(1);
-    auto uniform = [&] { return double(random() >> 11) * 0x1.0p-53 - 0.5; };
-    std::size_t placed = 0;
-    for (std::size_t z = 0; z < side && placed < n; ++z)
-        for (std::size_t y = 0; y < side && placed < n; ++y)
-            for (std::size_t x = 0; x < side && placed < n; ++x, ++placed) {
-                Sphere s;
-                s.position = {(double(x) + 0.5) * spacing, (double(y) + 0.5) * spacing,
-                              (double(z) + 0.5) * spacing};
-                s.velocity = {speed * uniform(), speed * uniform(), speed * uniform()};
-                add_sphere(set, s);
-            }
-    return sets;
-}
 
 void run(benchmark::State& state, double spacing, double speed, const char* program = "thesis") {
     ComputeContext context({.device = "", .profiling = true});
     const auto n = static_cast<std::size_t>(state.range(0));
     DemOptions options;
     options.program = program;
-    DemSimulator simulator(context, lattice(n, spacing, speed), options);
+    DemSimulator simulator(context, bench::lattice_scene(n, spacing, speed), options);
     simulator.run_iterations(20);  // warm-up: JIT per local size, first neighbour lists
     context.finish();
     context.kernels().reset_timings();
@@ -101,38 +67,17 @@ void agitated_fast(benchmark::State& state) {
     run(state, 1.05, 2.0, "fast");
 }
 
-BENCHMARK(dense)
-    ->Arg(4096)
-    ->Arg(32768)
-    ->Arg(65536)
-    ->Arg(262144)
-    ->Iterations(kIterations)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(agitated)
-    ->Arg(4096)
-    ->Arg(32768)
-    ->Arg(65536)
-    ->Arg(262144)
-    ->Iterations(kIterations)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(dense_fast)
-    ->Arg(4096)
-    ->Arg(32768)
-    ->Arg(65536)
-    ->Arg(262144)
-    ->Iterations(kIterations)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(agitated_fast)
-    ->Arg(4096)
-    ->Arg(32768)
-    ->Arg(65536)
-    ->Arg(262144)
-    ->Iterations(kIterations)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+// The sizes of issue 3 and a fixed number of iterations (see kIterations).
+void sizes(benchmark::internal::Benchmark* b) {
+    for (const int n : {4096, 32768, 65536, 262144})
+        b->Arg(n);
+    b->Iterations(kIterations)->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+BENCHMARK(dense)->Apply(sizes);
+BENCHMARK(agitated)->Apply(sizes);
+BENCHMARK(dense_fast)->Apply(sizes);
+BENCHMARK(agitated_fast)->Apply(sizes);
 
 }  // namespace
 }  // namespace viper::dem

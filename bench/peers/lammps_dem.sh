@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # lammps_dem.sh — runs LAMMPS and viper on the identical DEM scene and prints both throughputs.
 #
-#   bench/peers/lammps_dem.sh [N=65536] [dense|agitated] [steps=2000] [ranks=2]
+#   bench/peers/lammps_dem.sh [N=65536] [dense|agitated] [steps=2000] [ranks=2] [rounds=1]
+#
+# With rounds > 1, LAMMPS and viper run alternately that many times and the medians are printed:
+# this machine's speed drifts by up to 2× within minutes, so only interleaved runs compare.
 #
 # Scene (= bench/dem_benchmark.cpp): simple-cubic lattice of spheres R = 0.5 (spacing 1.0 dense,
 # 1.05 agitated), ρ = 1000 (m = 523.6 kg), box of walls, gravity 9.81, dt = 1e-4,
@@ -13,7 +16,7 @@
 # and a release build (./setup.sh build release).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-n="${1:-65536}"; kind="${2:-dense}"; steps="${3:-2000}"; ranks="${4:-2}"
+n="${1:-65536}"; kind="${2:-dense}"; steps="${3:-2000}"; ranks="${4:-2}"; rounds="${5:-1}"
 side=$(python3 -c "import math; print(round(math.ceil($n ** (1/3))))")
 spacing=1.0; speed=0.0
 if [ "$kind" = agitated ]; then spacing=1.05; speed=2.0; fi
@@ -57,17 +60,34 @@ fi
 sed -i "s|^variable        keep equal count(all)|group           extra id > $n\ndelete_atoms    group extra|" "$work/in.dem"
 
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-mpirun --oversubscribe -np "$ranks" lmp -in "$work/in.dem" -log "$work/log.lammps" > "$work/out.txt"
-loop=$(grep -m1 "^Loop time of" "$work/out.txt")
-seconds=$(echo "$loop" | awk '{print $4}')
-atoms=$(echo "$loop" | awk '{print $(NF-1)}')
-lammps_rate=$(python3 -c "print($steps * $atoms / $seconds)")
-
 viper_json="$work/viper.json"
-POCL_CACHE_DIR="${POCL_CACHE_DIR:-$PWD/build/pocl-cache}" build/release/bin/dem_benchmark \
-  --benchmark_filter="^$kind/$n/" --benchmark_min_time=2 --benchmark_format=json > "$viper_json"
-viper_rate=$(python3 -c "import json; print(json.load(open('$viper_json'))['benchmarks'][0]['particle_steps_per_second'])")
-printf "scene: %s, N = %s (LAMMPS kept %s), %s steps\n" "$kind" "$n" "$atoms" "$steps"
-printf "LAMMPS gran/hooke, %s MPI ranks: %.3g particle-steps/s (loop %.2f s)\n" "$ranks" "$lammps_rate" "$seconds"
-printf "viper (PoCL):                    %.3g particle-steps/s\n" "$viper_rate"
-printf "ratio viper / LAMMPS:            %.2f\n" "$(python3 -c "print($viper_rate / $lammps_rate)")"
+rate() {
+  python3 -c "import json; print(next(b['particle_steps_per_second'] for b in json.load(open('$viper_json'))['benchmarks'] if b['name'].startswith('$1/')))"
+}
+lammps_rates=(); thesis_rates=(); fast_rates=()
+for round in $(seq "$rounds"); do
+  mpirun --oversubscribe -np "$ranks" lmp -in "$work/in.dem" -log "$work/log.lammps" > "$work/out.txt"
+  loop=$(grep -m1 "^Loop time of" "$work/out.txt")
+  seconds=$(echo "$loop" | awk '{print $4}')
+  atoms=$(echo "$loop" | awk '{print $(NF-1)}')
+  lammps_rates+=("$(python3 -c "print($steps * $atoms / $seconds)")")
+  # Both viper programs on the same scene: the thesis program (the readable reference path) and
+  # the fast program (dem_fast_step.hpp), bit-identical results.
+  POCL_CACHE_DIR="${POCL_CACHE_DIR:-$PWD/build/pocl-cache}" build/release/bin/dem_benchmark \
+    --benchmark_filter="^${kind}(_fast)?/$n/" --benchmark_format=json > "$viper_json"
+  thesis_rates+=("$(rate "$kind")")
+  fast_rates+=("$(rate "${kind}_fast")")
+  printf "round %s: LAMMPS %.3g, viper thesis %.3g, viper fast %.3g particle-steps/s\n" "$round" \
+    "${lammps_rates[-1]}" "${thesis_rates[-1]}" "${fast_rates[-1]}"
+done
+median() { python3 -c "import statistics, sys; print(statistics.median(map(float, sys.argv[1:])))" "$@"; }
+lammps_rate=$(median "${lammps_rates[@]}")
+thesis_rate=$(median "${thesis_rates[@]}")
+fast_rate=$(median "${fast_rates[@]}")
+printf "scene: %s, N = %s (LAMMPS kept %s), %s steps, medians of %s rounds\n" "$kind" "$n" "$atoms" \
+  "$steps" "$rounds"
+printf "LAMMPS gran/hooke, %s MPI ranks: %.3g particle-steps/s\n" "$ranks" "$lammps_rate"
+printf "viper thesis program (PoCL):     %.3g particle-steps/s, ratio %.2f\n" "$thesis_rate" \
+  "$(python3 -c "print($thesis_rate / $lammps_rate)")"
+printf "viper fast program (PoCL):       %.3g particle-steps/s, ratio %.2f\n" "$fast_rate" \
+  "$(python3 -c "print($fast_rate / $lammps_rate)")"

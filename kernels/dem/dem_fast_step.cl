@@ -49,6 +49,7 @@ typedef uint16 vuint;
 #define VLOAD vload16
 #define VSTORE vstore16
 #define convert_vuint convert_uint16
+#define as_vuint as_uint16
 #define LANE_IDS ((vuint)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
 #define GATHER(a, j)                                                                       \
     ((vfloat)(a[(j).s0], a[(j).s1], a[(j).s2], a[(j).s3], a[(j).s4], a[(j).s5], a[(j).s6], \
@@ -68,6 +69,12 @@ inline uint max_lane(vuint c) {
     const uint2 d = max(b.lo, b.hi);
     return max(d.x, d.y);
 }
+inline int any_lane(vint c) {
+    const int8 a = c.lo | c.hi;
+    const int4 b = a.lo | a.hi;
+    const int2 d = b.lo | b.hi;
+    return (d.x | d.y) < 0;
+}
 #elif VW == 8
 typedef float8 vfloat;
 typedef int8 vint;
@@ -75,6 +82,7 @@ typedef uint8 vuint;
 #define VLOAD vload8
 #define VSTORE vstore8
 #define convert_vuint convert_uint8
+#define as_vuint as_uint8
 #define LANE_IDS ((vuint)(0, 1, 2, 3, 4, 5, 6, 7))
 #define GATHER(a, j)                                                                       \
     ((vfloat)(a[(j).s0], a[(j).s1], a[(j).s2], a[(j).s3], a[(j).s4], a[(j).s5], a[(j).s6], \
@@ -90,9 +98,16 @@ inline uint max_lane(vuint c) {
     const uint2 d = max(b.lo, b.hi);
     return max(d.x, d.y);
 }
+inline int any_lane(vint c) {
+    const int4 b = c.lo | c.hi;
+    const int2 d = b.lo | b.hi;
+    return (d.x | d.y) < 0;
+}
 #else
 #error "VW must be 8 or 16"
 #endif
+/* any_lane(c) is any(c) (some lane's sign bit set) as a reduction over halves, which PoCL
+ * compiles to a few vector ORs; its any() takes the lanes one by one. */
 
 /* The SoA arrays of each buffer (AT() below gives element i of array a). */
 /* clang-format off */
@@ -101,7 +116,6 @@ enum {
     S_LX, S_LY, S_LZ, /* position, low part */
     S_VX, S_VY, S_VZ, /* velocity (half step) */
     S_WX, S_WY, S_WZ, /* angular velocity (half step) */
-    S_SX, S_SY, S_SZ, /* spin lever R w, as the contact model forms it (read by neighbours) */
     STATE_ARRAYS
 };
 /* clang-format on */
@@ -110,7 +124,8 @@ enum {
 enum { O_QX, O_QY, O_QZ, O_QW, ORIENTATION_ARRAYS };
 enum { P_RADIUS, P_MASS, P_HALF_DT_OVER_MASS, P_HALF_DT_OVER_INERTIA, PROPERTY_ARRAYS };
 enum { R_FX, R_FY, R_FZ, R_TX, R_TY, R_TZ, R_MAX_OVERLAP, RESULT_ARRAYS };
-enum { B_HX, B_HY, B_HZ, B_LX, B_LY, B_LZ, BUILT_ARRAYS };
+/* B_TRAVEL: per group (element g), a bound on how far its spheres moved since the build */
+enum { B_HX, B_HY, B_HZ, B_LX, B_LY, B_LZ, B_TRAVEL, BUILT_ARRAYS };
 /* status (statuses + 4 slot): [0] ~(lowest failing sphere) (0: none), [1] 1 non-finite |
  * 2 overlap, [2] spheres outside the domain, [3] lists must be rebuilt. Steps alternate
  * between two slots and each clears the other one for the next, so the host never has to. */
@@ -125,22 +140,30 @@ enum { B_HX, B_HY, B_HZ, B_LX, B_LY, B_LZ, BUILT_ARRAYS };
 #define GATHER_LISTS 0xFFFFFFFFu
 
 /* contact_model.h's add_contact, per lane, for the lanes in `active` (others unchanged). */
-inline void add_contacts(vfloat nx, vfloat ny, vfloat nz, vfloat overlap, vfloat vx, vfloat vy,
-                         vfloat vz, vfloat lx, vfloat ly, vfloat lz, vfloat radius_i, vfloat kn,
-                         vfloat cn, vfloat ct, vfloat mu, vint active, vfloat* fx, vfloat* fy,
-                         vfloat* fz, vfloat* tx, vfloat* ty, vfloat* tz) {
+static inline void add_contacts(vfloat nx, vfloat ny, vfloat nz, vfloat overlap, vfloat vx,
+                                vfloat vy, vfloat vz, vfloat lx, vfloat ly, vfloat lz,
+                                vfloat radius_i, vfloat kn, vfloat cn, vfloat ct, vfloat mu,
+                                vint active, vfloat* fx, vfloat* fy, vfloat* fz, vfloat* tx,
+                                vfloat* ty, vfloat* tz) {
     const vfloat normal_speed = vx * nx + vy * ny + vz * nz;
     const vfloat normal_force = fmax((vfloat)(0.0f), kn * overlap - cn * normal_speed);
     /* slip = v_rel - normal_speed n - lever x n */
     const vfloat sx = (vx - normal_speed * nx) - (ly * nz - lz * ny);
     const vfloat sy = (vy - normal_speed * ny) - (lz * nx - lx * nz);
     const vfloat sz = (vz - normal_speed * nz) - (lx * ny - ly * nx);
-    const vfloat slip_speed = sqrt(sx * sx + sy * sy + sz * sz);
-    const vfloat scale = (-fmin(ct * slip_speed, mu * normal_force)) / slip_speed;
-    const vint slipping = slip_speed > 0.0f;
-    const vfloat gx = select((vfloat)(0.0f), scale * sx, slipping);
-    const vfloat gy = select((vfloat)(0.0f), scale * sy, slipping);
-    const vfloat gz = select((vfloat)(0.0f), scale * sz, slipping);
+    /* The tangential force g is 0 where nothing slips (sqrt(s²) > 0 exactly when s² > 0), so
+     * its square root and division are skipped when no touching lane slips (resting contacts
+     * along the axes of a lattice). The adds below still add that 0: x + 0 is not x for -0. */
+    const vfloat slip_squared = sx * sx + sy * sy + sz * sz;
+    vfloat gx = (vfloat)(0.0f), gy = (vfloat)(0.0f), gz = (vfloat)(0.0f);
+    if (any_lane(active & (slip_squared > 0.0f))) {
+        const vfloat slip_speed = sqrt(slip_squared);
+        const vfloat scale = (-fmin(ct * slip_speed, mu * normal_force)) / slip_speed;
+        const vint slipping = slip_speed > 0.0f;
+        gx = select((vfloat)(0.0f), scale * sx, slipping);
+        gy = select((vfloat)(0.0f), scale * sy, slipping);
+        gz = select((vfloat)(0.0f), scale * sz, slipping);
+    }
     *fx = select(*fx, *fx + (normal_force * nx + gx), active);
     *fy = select(*fy, *fy + (normal_force * ny + gy), active);
     *fz = select(*fz, *fz + (normal_force * nz + gz), active);
@@ -179,8 +202,8 @@ __kernel void fast_enter(__global const float4* position, __global const float4*
         w = angular_velocity[i] + half_dt_over_inertia * torque[i];
         q = orientation[i]; /* q(n): the first step turns it */
     }
-    const float values[STATE_ARRAYS] = {hi.x, hi.y, hi.z, lo.x, lo.y,    lo.z,    v.x,    v.y,
-                                        v.z,  w.x,  w.y,  w.z,  r * w.x, r * w.y, r * w.z};
+    const float values[STATE_ARRAYS] = {hi.x, hi.y, hi.z, lo.x, lo.y, lo.z,
+                                        v.x,  v.y,  v.z,  w.x,  w.y,  w.z};
     for (int a = 0; a < STATE_ARRAYS; ++a)
         state[AT(a, i)] = values[a];
     orientations[AT(O_QX, i)] = q.x;
@@ -251,6 +274,7 @@ __kernel void fast_prepare_lists(__global const float* state, __global const flo
     STOREV(lx, built, B_LX);
     STOREV(ly, built, B_LY);
     STOREV(lz, built, B_LZ);
+    built[AT(B_TRAVEL, g)] = 0.0f;
     for (uint l = 0; l < VW && first + l < count; ++l) {
         const uint i = first + l;
         position[i] = (float4)(state[AT(S_HX, i)], state[AT(S_HY, i)], state[AT(S_HZ, i)], 0.0f);
@@ -265,7 +289,7 @@ __kernel void fast_prepare_lists(__global const float* state, __global const flo
         const vfloat height =
             ((hx - p.x) + lx) * nrm.x + ((hy - p.y) + ly) * nrm.y + ((hz - p.z) + lz) * nrm.z;
         /* NaN positions keep the wall (the guard reports them). */
-        if (any(live & !(height - r >= skin)))
+        if (any_lane(live & !(height - r >= skin)))
             list[1 + n++] = k;
     }
     list[0] = n;
@@ -338,41 +362,60 @@ typedef struct {
     vuint pair_row; /* material * material_count */
 } lanes_state;
 
-/* Per lane, the contact with one neighbour j (its state in the *j arguments), for the lanes in
- * `listed`: dem.cl's gather_sphere_contacts body, operation for operation. */
-inline void sphere_contacts(const lanes_state* s, vint listed, vfloat hjx, vfloat hjy, vfloat hjz,
-                            vfloat ljx, vfloat ljy, vfloat ljz, vfloat vjx, vfloat vjy, vfloat vjz,
-                            vfloat sjx, vfloat sjy, vfloat sjz, vfloat rj, vuint material_j,
-                            __global const float4* pairs, int one_material, vfloat* fx, vfloat* fy,
-                            vfloat* fz, vfloat* tx, vfloat* ty, vfloat* tz, vfloat* worst) {
-    const vfloat dx = (s->hx - hjx) + (s->lx - ljx);
-    const vfloat dy = (s->hy - hjy) + (s->ly - ljy);
-    const vfloat dz = (s->hz - hjz) + (s->lz - ljz);
+/* Element `array` of the group's neighbours at one list place: the offset form loads lanes
+ * j .. j + VW - 1 with one vector load (j: lane 0's neighbour), the per-lane form gathers at
+ * `lanes` (neighbour indices + VW, as AT() counts). `ordered` is the same for a whole group. */
+#define NEIGHBOUR(buffer, array) \
+    (ordered ? VLOAD(0, (buffer) + AT(array, j)) : GATHER((buffer), lanes + (uint)(array)*pitch))
+
+/* Per lane, the contact with its neighbour at one list place (see NEIGHBOUR), for the lanes in
+ * `listed`: dem.cl's gather_sphere_contacts body, operation for operation. Called from one
+ * place only, so that the compiler inlines it, and loading the neighbours' velocities only
+ * when some lane touches. */
+static inline void sphere_contacts(const lanes_state* s, vint listed, int ordered, int j,
+                                   vuint lanes, __global const float* state,
+                                   __global const float* properties, __global const uint* material,
+                                   uint pitch, __global const float4* pairs, int one_material,
+                                   float worst_floor, vfloat* fx, vfloat* fy, vfloat* fz,
+                                   vfloat* tx, vfloat* ty, vfloat* tz, vfloat* worst) {
+    const vfloat dx = (s->hx - NEIGHBOUR(state, S_HX)) + (s->lx - NEIGHBOUR(state, S_LX));
+    const vfloat dy = (s->hy - NEIGHBOUR(state, S_HY)) + (s->ly - NEIGHBOUR(state, S_LY));
+    const vfloat dz = (s->hz - NEIGHBOUR(state, S_HZ)) + (s->lz - NEIGHBOUR(state, S_LZ));
     const vfloat squared = dx * dx + dy * dy + dz * dz;
+    const vfloat rj = NEIGHBOUR(properties, P_RADIUS);
     const vfloat reach = s->r + rj;
     /* Cheap test first: sqrt(squared) < reach needs squared < reach² (a margin of 1e-4 covers
      * the roundings); most listed neighbours are not touching. */
-    if (!any(listed & (squared < reach * reach * 1.0001f)))
+    if (!any_lane(listed & (squared < reach * reach * 1.0001f)))
         return;
     const vfloat distance = sqrt(squared);
     const vfloat overlap = reach - distance;
     const vint active = listed & (overlap > 0.0f) & (distance != 0.0f);
-    if (!any(active))
+    if (!any_lane(active))
         return; /* no lane touches this neighbour */
     vfloat kn, cn, ct, mu;
     if (one_material) {
         const float4 p = pairs[0];
         kn = (vfloat)(p.x), cn = (vfloat)(p.y), ct = (vfloat)(p.z), mu = (vfloat)(p.w);
     } else {
+        const vuint material_j =
+            ordered ? VLOAD(0, material + (VW + j)) : GATHER_U(material, lanes);
         const vuint p = s->pair_row + material_j;
         kn = GATHER_FIELD(pairs, p, x), cn = GATHER_FIELD(pairs, p, y);
         ct = GATHER_FIELD(pairs, p, z), mu = GATHER_FIELD(pairs, p, w);
     }
-    add_contacts(dx / distance, dy / distance, dz / distance, overlap, s->vx - vjx, s->vy - vjy,
-                 s->vz - vjz, s->sx + sjx, s->sy + sjy, s->sz + sjz, s->r, kn, cn, ct, mu, active,
-                 fx, fy, fz, tx, ty, tz);
-    *worst = select(*worst, fmax(*worst, overlap / fmin(s->r, rj)), active);
+    /* the lever R_i w_i + R_j w_j: each product as the contact model forms it */
+    add_contacts(dx / distance, dy / distance, dz / distance, overlap,
+                 s->vx - NEIGHBOUR(state, S_VX), s->vy - NEIGHBOUR(state, S_VY),
+                 s->vz - NEIGHBOUR(state, S_VZ), s->sx + rj * NEIGHBOUR(state, S_WX),
+                 s->sy + rj * NEIGHBOUR(state, S_WY), s->sz + rj * NEIGHBOUR(state, S_WZ), s->r, kn,
+                 cn, ct, mu, active, fx, fy, fz, tx, ty, tz);
+    /* max_overlap; see worst_floor in fast_step */
+    const vfloat smaller = fmin(s->r, rj);
+    if (worst_floor < 0.0f || any_lane(active & (overlap > worst_floor * smaller)))
+        *worst = select(*worst, fmax(*worst, overlap / smaller), active);
 }
+#undef NEIGHBOUR
 
 /* One step, per group of VW spheres (see the top of the file). forces_only: only step 1, with
  * F, T and max_overlap written to `result` (for fast_exit); nothing else is touched. */
@@ -383,11 +426,11 @@ __kernel void fast_step(__global const float* state, __global float* next_state,
                         __global const uint* group_offsets, const uint offset_capacity,
                         __global const float4* wall_point, __global const float4* wall_normal,
                         __global const uint* wall_material, __global const uint* group_walls,
-                        __global const float4* pairs, __global float* result,
-                        __global const float* built, __global uint* statuses, const uint slot,
-                        const vp_dem_params params, const float4 domain_min,
-                        const float4 domain_max, const float max_overlap_ratio,
-                        const float half_skin, const uint pitch, const int forces_only) {
+                        __global const float4* pairs, __global float* result, __global float* built,
+                        __global uint* statuses, const uint slot, const vp_dem_params params,
+                        const float4 domain_min, const float4 domain_max,
+                        const float max_overlap_ratio, const float half_skin, const uint pitch,
+                        const int forces_only) {
     const uint g = get_global_id(0);
     if (g * VW >= pitch - 2 * VW)
         return;
@@ -407,7 +450,8 @@ __kernel void fast_step(__global const float* state, __global float* next_state,
     s.lx = LOADV(state, S_LX), s.ly = LOADV(state, S_LY), s.lz = LOADV(state, S_LZ);
     s.vx = LOADV(state, S_VX), s.vy = LOADV(state, S_VY), s.vz = LOADV(state, S_VZ);
     s.r = LOADV(properties, P_RADIUS);
-    /* w(n+1/2); the own lever R w is formed here (the same product the neighbours load) */
+    /* w(n+1/2); the spin lever R w (the contact model's product, formed by each side: a lane's
+     * own here, its neighbours' in sphere_contacts from their loaded R and w) */
     const vfloat wx = LOADV(state, S_WX), wy = LOADV(state, S_WY), wz = LOADV(state, S_WZ);
     s.sx = s.r * wx, s.sy = s.r * wy, s.sz = s.r * wz;
     s.pair_row = VLOAD(0, material + VW + first) * params.material_count;
@@ -415,48 +459,45 @@ __kernel void fast_step(__global const float* state, __global float* next_state,
     vfloat fx = (vfloat)(0.0f), fy = (vfloat)(0.0f), fz = (vfloat)(0.0f);
     vfloat tx = (vfloat)(0.0f), ty = (vfloat)(0.0f), tz = (vfloat)(0.0f);
     vfloat worst = (vfloat)(0.0f);
+    /* max_overlap = max(xi / min(R_i, R_j)) is stored only by forces_only; a step needs it
+     * only for the guard worst > max_overlap_ratio. fl(xi / R) > ratio needs xi > ratio R
+     * (rounding is monotone), hence xi > fl(fl(0.999 ratio) R) (radii far above the float
+     * underflow): contacts below that cannot fail the guard and skip the division, so `worst`
+     * may stay lower but exceeds the ratio exactly when the thesis value does. forces_only
+     * (worst_floor < 0) divides for every contact. */
+    const float worst_floor = forces_only ? -1.0f : 0.999f * max_overlap_ratio;
 
     /* ---- sphere contacts, each lane in the order of its own list (ascending j) ---- */
     __global const uint* offsets = group_offsets + (size_t)g * (1 + 2 * offset_capacity);
     const uint offset_count = offsets[0];
-    if (offset_count != GATHER_LISTS) {
-        /* spatially ordered: neighbours i + d for all lanes, one vector load per array */
-        for (uint e = 0; e < offset_count; ++e) {
-            const int j = (int)first + as_int(offsets[1 + 2 * e]); /* lane 0's, >= 1 - VW */
-            const vint listed = (((vuint)(offsets[2 + 2 * e]) >> LANE_IDS) & 1u) != 0u;
-#define NEIGHBOURS(buffer, array) VLOAD(0, (buffer) + AT(array, j))
-            sphere_contacts(&s, listed, NEIGHBOURS(state, S_HX), NEIGHBOURS(state, S_HY),
-                            NEIGHBOURS(state, S_HZ), NEIGHBOURS(state, S_LX),
-                            NEIGHBOURS(state, S_LY), NEIGHBOURS(state, S_LZ),
-                            NEIGHBOURS(state, S_VX), NEIGHBOURS(state, S_VY),
-                            NEIGHBOURS(state, S_VZ), NEIGHBOURS(state, S_SX),
-                            NEIGHBOURS(state, S_SY), NEIGHBOURS(state, S_SZ),
-                            NEIGHBOURS(properties, P_RADIUS), VLOAD(0, material + (VW + j)), pairs,
-                            one_material, &fx, &fy, &fz, &tx, &ty, &tz, &worst);
-#undef NEIGHBOURS
+    /* Spatially ordered groups: neighbours i + d for all lanes, one vector load per array.
+     * Otherwise lane l takes the k-th entry of its own list. One loop for both forms, so that
+     * sphere_contacts has one call site. */
+    const int ordered = offset_count != GATHER_LISTS;
+    vuint counts = (vuint)(0), row = (vuint)(0);
+    uint places = ordered ? offset_count : 0;
+    if (!ordered) {
+        counts = select((vuint)(0),
+                        min(GATHER_U(neighbour_counts, min(self, (vuint)(count - 1))),
+                            (vuint)(neighbour_capacity)),
+                        convert_vuint(live));
+        places = max_lane(counts);
+        row = self * neighbour_capacity;
+    }
+    for (uint e = 0; e < places; ++e) {
+        vint listed;
+        int j = 0;
+        vuint lanes = (vuint)(0);
+        if (ordered) {
+            j = (int)first + as_int(offsets[1 + 2 * e]); /* lane 0's, >= 1 - VW */
+            listed = (((vuint)(offsets[2 + 2 * e]) >> LANE_IDS) & 1u) != 0u;
+        } else {
+            listed = (vuint)(e) < counts;
+            const vuint entry = select((vuint)(0), row + e, convert_vuint(listed));
+            lanes = select(self, GATHER_U(neighbours, entry), convert_vuint(listed)) + VW;
         }
-    } else {
-        /* lane l takes the k-th entry of its own list */
-        const vuint counts = select((vuint)(0),
-                                    min(GATHER_U(neighbour_counts, min(self, (vuint)(count - 1))),
-                                        (vuint)(neighbour_capacity)),
-                                    convert_vuint(live));
-        const uint longest = max_lane(counts);
-        const vuint row = self * neighbour_capacity;
-        for (uint k = 0; k < longest; ++k) {
-            const vint listed = (vuint)(k) < counts;
-            const vuint entry = select((vuint)(0), row + k, convert_vuint(listed));
-            const vuint j = select(self, GATHER_U(neighbours, entry), convert_vuint(listed)) + VW;
-#define NEIGHBOURS(buffer, array) GATHER((buffer), j + (array)*pitch)
-            sphere_contacts(
-                &s, listed, NEIGHBOURS(state, S_HX), NEIGHBOURS(state, S_HY),
-                NEIGHBOURS(state, S_HZ), NEIGHBOURS(state, S_LX), NEIGHBOURS(state, S_LY),
-                NEIGHBOURS(state, S_LZ), NEIGHBOURS(state, S_VX), NEIGHBOURS(state, S_VY),
-                NEIGHBOURS(state, S_VZ), NEIGHBOURS(state, S_SX), NEIGHBOURS(state, S_SY),
-                NEIGHBOURS(state, S_SZ), NEIGHBOURS(properties, P_RADIUS), GATHER_U(material, j),
-                pairs, one_material, &fx, &fy, &fz, &tx, &ty, &tz, &worst);
-#undef NEIGHBOURS
-        }
+        sphere_contacts(&s, listed, ordered, j, lanes, state, properties, material, pitch, pairs,
+                        one_material, worst_floor, &fx, &fy, &fz, &tx, &ty, &tz, &worst);
     }
 
     /* ---- walls of this group (ascending): each wall's data is the same for all lanes ---- */
@@ -469,7 +510,7 @@ __kernel void fast_step(__global const float* state, __global float* next_state,
             ((s.hx - p.x) + s.lx) * n.x + ((s.hy - p.y) + s.ly) * n.y + ((s.hz - p.z) + s.lz) * n.z;
         const vfloat overlap = s.r - height;
         const vint active = live & (overlap > 0.0f);
-        if (!any(active))
+        if (!any_lane(active))
             continue;
         vfloat kn, cn, ct, mu;
         if (one_material) {
@@ -482,7 +523,8 @@ __kernel void fast_step(__global const float* state, __global float* next_state,
         }
         add_contacts((vfloat)(n.x), (vfloat)(n.y), (vfloat)(n.z), overlap, s.vx, s.vy, s.vz, s.sx,
                      s.sy, s.sz, s.r, kn, cn, ct, mu, active, &fx, &fy, &fz, &tx, &ty, &tz);
-        worst = select(worst, fmax(worst, overlap / s.r), active);
+        if (worst_floor < 0.0f || any_lane(active & (overlap > worst_floor * s.r)))
+            worst = select(worst, fmax(worst, overlap / s.r), active);
     }
 
     /* ---- m g + F_ext, then the closing half kick of step n+1 ---- */
@@ -513,7 +555,7 @@ __kernel void fast_step(__global const float* state, __global float* next_state,
         const vint finite = isfinite(xx) & isfinite(xy) & isfinite(xz) & isfinite(v1x) &
                             isfinite(v1y) & isfinite(v1z);
         const vint failed = live & (!finite | (worst > max_overlap_ratio));
-        if (any(failed)) {
+        if (any_lane(failed)) {
             int failed_lanes[VW], finite_lanes[VW];
             VSTORE(failed, 0, failed_lanes);
             VSTORE(finite, 0, finite_lanes);
@@ -527,7 +569,7 @@ __kernel void fast_step(__global const float* state, __global float* next_state,
         const vint outside =
             live & ((xx < domain_min.x) | (xy < domain_min.y) | (xz < domain_min.z) |
                     (xx > domain_max.x) | (xy > domain_max.y) | (xz > domain_max.z));
-        if (any(outside)) {
+        if (any_lane(outside)) {
             int outside_lanes[VW];
             VSTORE(outside, 0, outside_lanes);
             uint n = 0;
@@ -541,41 +583,56 @@ __kernel void fast_step(__global const float* state, __global float* next_state,
     const float dt = params.dt;
     const vfloat v2x = v1x + hm * fx, v2y = v1y + hm * fy, v2z = v1z + hm * fz;
     const vfloat w2x = w1x + hI * tx, w2y = w1y + hI * ty, w2z = w1z + hI * tz;
-#define DRIFT(h, l, v, H, L, BH, BL)                                            \
-    {                                                                           \
-        const vfloat y = dt * (v) + (l);                                        \
-        const vfloat sum = (h) + y;                                             \
-        const vfloat b = sum - (h);                                             \
-        const vfloat e = ((h) - (sum - b)) + (y - b);                           \
-        STOREV(sum, next_state, H);                                             \
-        STOREV(e, next_state, L);                                               \
-        const vfloat moved = (sum - LOADV(built, BH)) + (e - LOADV(built, BL)); \
-        moved2 = moved2 + moved * moved;                                        \
+#define DRIFT(h, l, v, sum, e)           \
+    {                                    \
+        const vfloat y = dt * (v) + (l); \
+        sum = (h) + y;                   \
+        const vfloat b = sum - (h);      \
+        e = ((h) - (sum - b)) + (y - b); \
     }
-    /* the skin rule on x(n+2) (kernels/broadphase/skin.cl): sum of squared displacements */
-    vfloat moved2 = (vfloat)(0.0f);
-    DRIFT(s.hx, s.lx, v2x, S_HX, S_LX, B_HX, B_LX)
-    DRIFT(s.hy, s.ly, v2y, S_HY, S_LY, B_HY, B_LY)
-    DRIFT(s.hz, s.lz, v2z, S_HZ, S_LZ, B_HZ, B_LZ)
+    vfloat x2hx, x2hy, x2hz, x2lx, x2ly, x2lz;
+    DRIFT(s.hx, s.lx, v2x, x2hx, x2lx)
+    DRIFT(s.hy, s.ly, v2y, x2hy, x2ly)
+    DRIFT(s.hz, s.lz, v2z, x2hz, x2lz)
 #undef DRIFT
-    if (any(live & (moved2 > half_skin * half_skin)))
-        atomic_or(&status[3], 1u);
+    STOREV(x2hx, next_state, S_HX);
+    STOREV(x2hy, next_state, S_HY);
+    STOREV(x2hz, next_state, S_HZ);
+    STOREV(x2lx, next_state, S_LX);
+    STOREV(x2ly, next_state, S_LY);
+    STOREV(x2lz, next_state, S_LZ);
+    /* The skin rule on x(n+2) (kernels/broadphase/skin.cl): sum of squared displacements from
+     * the build. Its six loads are skipped while the group's travel since the build, a sum of
+     * dt |v| over its fastest lane with every rounding taken upwards (the 1.001 covers |v|'s
+     * and the drift's roundings, nextafter the sum's), stays below 0.9 skin/2: then no lane
+     * can have moved skin/2 and the rule is false anyway (the decisions do not change). */
+    const float fastest = as_float(max_lane(
+        select((vuint)(0), as_vuint(v2x * v2x + v2y * v2y + v2z * v2z), convert_vuint(live))));
+    const float travel =
+        nextafter(built[AT(B_TRAVEL, g)] + fabs(dt) * sqrt(fastest) * 1.001f, INFINITY);
+    built[AT(B_TRAVEL, g)] = travel;
+    if (!(travel < 0.9f * half_skin)) {
+        /* also NaN: the guard reports it */
+        const vfloat mx = (x2hx - LOADV(built, B_HX)) + (x2lx - LOADV(built, B_LX));
+        const vfloat my = (x2hy - LOADV(built, B_HY)) + (x2ly - LOADV(built, B_LY));
+        const vfloat mz = (x2hz - LOADV(built, B_HZ)) + (x2lz - LOADV(built, B_LZ));
+        const vfloat moved2 = ((vfloat)(0.0f) + mx * mx + my * my) + mz * mz;
+        if (any_lane(live & (moved2 > half_skin * half_skin)))
+            atomic_or(&status[3], 1u);
+    }
     STOREV(v2x, next_state, S_VX);
     STOREV(v2y, next_state, S_VY);
     STOREV(v2z, next_state, S_VZ);
     STOREV(w2x, next_state, S_WX);
     STOREV(w2y, next_state, S_WY);
     STOREV(w2z, next_state, S_WZ);
-    STOREV(s.r * w2x, next_state, S_SX);
-    STOREV(s.r * w2y, next_state, S_SY);
-    STOREV(s.r * w2z, next_state, S_SZ);
     {
         /* q(n+1) = quaternion_integrate(q(n), w(n+1/2), dt) per lane; q unchanged where w = 0,
          * and not even loaded when no lane of the group spins. PoCL's length(float4) sums
          * pairwise, (x² + y²) + (z² + w²); the renormalisation here does the same. */
         const vfloat rate = sqrt(wx * wx + wy * wy + wz * wz);
         const vint spinning = rate != 0.0f;
-        if (any(spinning)) {
+        if (any_lane(spinning)) {
             const vfloat qx = LOADV(orientations, O_QX), qy = LOADV(orientations, O_QY);
             const vfloat qz = LOADV(orientations, O_QZ), qw = LOADV(orientations, O_QW);
             const vfloat half_angle = 0.5f * rate * dt;

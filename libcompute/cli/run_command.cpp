@@ -33,7 +33,9 @@ struct RunOptions {
     std::optional<std::string> rebuild;
     std::optional<float> offset;
     std::optional<float> max_speed;
-    std::optional<std::string> program;  // else the scene's "run.program", else "thesis"
+    // Else the scene's "run.program", else "fast": bit-identical to the thesis program (the
+    // library's reference default) and several times faster (docs/dem.md).
+    std::optional<std::string> program;
     std::string checkpoint;              // file to write
     std::uint64_t checkpoint_every = 0;
     std::string restart;  // checkpoint to continue from
@@ -166,7 +168,10 @@ void run(const RunOptions& options) {
     if (options.max_speed)
         rebuild.max_speed = options.max_speed;
     dem_options.rebuild = with_overrides(default_rebuild_policy(dem_options.broadphase), rebuild);
-    dem_options.program = options.program.value_or(loaded.run.program.value_or("thesis"));
+    dem_options.program = options.program.value_or(loaded.run.program.value_or("fast"));
+    if (dem_options.program == "fast" && dem_options.rebuild->rule == RebuildRule::fixed_skip)
+        std::cerr << "warning: the fast program rebuilds its lists by displacement, never later "
+                     "than fixed_skip would; use --program thesis for the thesis's fixed skip\n";
     output::CheckpointMeta resumed;
     if (!options.restart.empty()) {
         auto checkpoint = output::load_checkpoint(options.restart);
@@ -282,7 +287,7 @@ void add_run_command(CLI::App& app) {
         ->check(CLI::PositiveNumber);
     command
         ->add_option("--program", options->program,
-                     "Step program: thesis (reference), fused, fast (docs/dem.md)")
+                     "Step program: fast (default), thesis (the reference), fused (docs/dem.md)")
         ->check(CLI::IsMember({"thesis", "fused", "fast"}));
     command->add_option("--checkpoint", options->checkpoint, "Checkpoint file to write");
     command->add_option("--checkpoint-every", options->checkpoint_every,

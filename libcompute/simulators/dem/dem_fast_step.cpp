@@ -12,11 +12,11 @@ namespace viper::dem {
 namespace {
 
 // Arrays per buffer, as the enums of kernels/dem/dem_fast_step.cl number them.
-constexpr std::size_t kStateArrays = 15;
+constexpr std::size_t kStateArrays = 12;
 constexpr std::size_t kOrientationArrays = 4;
 constexpr std::size_t kPropertyArrays = 4;
 constexpr std::size_t kResultArrays = 7;
-constexpr std::size_t kBuiltArrays = 6;
+constexpr std::size_t kBuiltArrays = 7;
 
 cl_float4 to_cl(const Float3& v) {
     return cl_float4{{v.x, v.y, v.z, 0.f}};

@@ -48,7 +48,7 @@
 namespace viper::dem {
 
 struct DemOptions {
-    std::string broadphase = "uniform_grid";
+    std::string broadphase = "hash_grid";  // the fastest on the default scene (docs/broadphase.md)
     std::string spheres = kSpheres;  // group names in every data set
     std::string walls = kWalls;
     // When the neighbour search is rebuilt and with which offset (Verlet skin, a fraction of the

@@ -318,6 +318,39 @@ TEST(FastStep, ExcessiveOverlapIsReportedAsByTheThesisProgram) {
               messages[0].substr(messages[0].find(": step")));
 }
 
+// The step skips the overlap division for contacts below 0.999 of the limit (the guard cannot
+// fail there): a pair closing at 0.05 m/s with a soft spring takes about 100 steps to reach
+// 50% of a radius and crosses the last 0.1% of the limit over several steps, so both sides of
+// the skip are taken; the run stops at the same step, for the same sphere, as the thesis run.
+TEST(FastStep, OverlapCreepingPastTheLimitStopsAtTheSameStep) {
+    StepParameters parameters;
+    parameters.dt = 1e-3;
+    parameters.gravity = {0, 0, 0};
+    std::string messages[2];
+    std::uint64_t steps[2] = {0, 0};
+    for (const bool fast_program : {false, true}) {
+        DataSets sets;
+        auto& set = make_dem_data_set(sets.add("test"), parameters);
+        add_material(set, {1000.f, 1.f, 0.f, 0.f, 0.f});
+        add_sphere(set, Sphere{.position = {0, 0, 0}, .velocity = {0.025, 0, 0}});
+        add_sphere(set, Sphere{.position = {0.755, 0, 0}, .velocity = {-0.025, 0, 0}});
+        DemSimulator simulator(testing::test_context(), std::move(sets),
+                               with_program(fast_program ? "fast" : "thesis"));
+        try {
+            simulator.run_iterations(300);
+            ADD_FAILURE() << "expected the run to stop";
+        } catch (const Error& error) {
+            messages[fast_program] = error.what();
+        }
+        steps[fast_program] = simulator.steps();
+    }
+    EXPECT_GE(steps[0], 95u);  // overlap 0.245 + 0.00005 per step: 0.999 of the limit at ~95
+    EXPECT_EQ(steps[1], steps[0]);
+    ASSERT_NE(messages[1].find(": step"), std::string::npos);
+    EXPECT_EQ(messages[1].substr(messages[1].find(": step")),
+              messages[0].substr(messages[0].find(": step")));
+}
+
 TEST(FastStep, NonFiniteVelocityIsReported) {
     StepParameters parameters;
     DataSets sets;
