@@ -36,7 +36,7 @@ struct RunOptions {
     // Else the scene's "run.program", else "fast": bit-identical to the thesis program (the
     // library's reference default) and several times faster (docs/dem.md).
     std::optional<std::string> program;
-    std::string checkpoint;              // file to write
+    std::string checkpoint;  // file to write
     std::uint64_t checkpoint_every = 0;
     std::string restart;  // checkpoint to continue from
     bool quiet = false;

@@ -49,7 +49,7 @@ namespace viper::dem {
 
 struct DemOptions {
     std::string broadphase = "hash_grid";  // the fastest on the default scene (docs/broadphase.md)
-    std::string spheres = kSpheres;  // group names in every data set
+    std::string spheres = kSpheres;        // group names in every data set
     std::string walls = kWalls;
     // When the neighbour search is rebuilt and with which offset (Verlet skin, a fraction of the
     // largest radius); unset: the method's default_rebuild_policy (broadphase/rebuild_policy.hpp).
