@@ -32,8 +32,8 @@ HashGrid::~HashGrid() {
 }
 
 void HashGrid::ensure(BufferId& id, const char* what, std::size_t bytes) {
-    // Never empty: a build of 0 particles still binds every buffer.
-    ensure_buffer(context_.buffers(), id, name(), what, std::max<std::size_t>(bytes, 16));
+    // A build of 0 particles still binds every buffer: BufferManager never allocates 0 bytes.
+    ensure_buffer(context_.buffers(), id, name(), what, bytes);
 }
 
 ParticleBuffers HashGrid::sorted_particles() const {

@@ -71,9 +71,10 @@ ProjectedGrid::~ProjectedGrid() {
                      status_, lists_.counts, lists_.neighbours});
 }
 
+// Unlike ensure_buffer (grid_cells.hpp) this also shrinks: the bit fields can take GiBs, and a
+// smaller grid should give them back.
 void ProjectedGrid::ensure(BufferId& id, const char* name, std::size_t bytes) {
     auto& buffers = context_.buffers();
-    bytes = std::max<std::size_t>(bytes, sizeof(vp_uint));  // OpenCL has no empty buffers
     if (id == kNoBuffer)
         id = buffers.create(std::string("projected_grid ") + name, bytes);
     else if (buffers.size(id) != bytes)

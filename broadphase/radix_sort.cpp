@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 
+#include "broadphase/grid_cells.hpp"
 #include "kernels/common/viper_shared.h"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/runtime/opencl/buffer_manager.hpp"
@@ -54,19 +55,11 @@ RadixSort::RadixSort(ComputeContext& context) : context_(context) {
 }
 
 RadixSort::~RadixSort() {
-    auto& buffers = context_.buffers();
-    for (const auto id : {scratch_keys_, scratch_values_, offsets_})
-        if (id != kNoBuffer && buffers.exists(id))
-            buffers.destroy(id);
+    release_buffers(context_.buffers(), {scratch_keys_, scratch_values_, offsets_});
 }
 
 void RadixSort::ensure(BufferId& id, const char* name, std::size_t bytes) {
-    auto& buffers = context_.buffers();
-    bytes = std::max<std::size_t>(bytes, sizeof(std::uint32_t));
-    if (id == kNoBuffer)
-        id = buffers.create(std::string("radix_sort ") + name, bytes);
-    else if (buffers.size(id) < bytes)
-        buffers.resize(id, bytes, /*preserve=*/false);
+    ensure_buffer(context_.buffers(), id, "radix_sort", name, bytes);
 }
 
 void RadixSort::sort(BufferId keys, BufferId values, std::uint32_t count, std::uint32_t key_bits) {

@@ -1,5 +1,6 @@
 #include "broadphase/skin_tracker.hpp"
 
+#include "broadphase/grid_cells.hpp"
 #include "kernels/common/viper_shared.h"
 #include "libcompute/runtime/opencl/buffer_manager.hpp"
 #include "libcompute/runtime/opencl/kernel_manager.hpp"
@@ -15,10 +16,7 @@ SkinTracker::SkinTracker(ComputeContext& context) : context_(context) {
 }
 
 SkinTracker::~SkinTracker() {
-    auto& buffers = context_.buffers();
-    for (const auto id : {built_position_, built_position_low_, flag_})
-        if (id != kNoBuffer && buffers.exists(id))
-            buffers.destroy(id);
+    release_buffers(context_.buffers(), {built_position_, built_position_low_, flag_});
 }
 
 bool SkinTracker::needs_rebuild(const ParticleBuffers& particles, float skin) {
@@ -42,12 +40,8 @@ void SkinTracker::remember(const ParticleBuffers& particles) {
     auto& buffers = context_.buffers();
     auto& kernels = context_.kernels();
     const auto bytes = std::size_t{particles.count} * sizeof(cl_float4);
-    for (BufferId* id : {&built_position_, &built_position_low_}) {
-        if (*id == kNoBuffer)
-            *id = buffers.create("skin built positions", bytes);
-        else if (buffers.size(*id) < bytes)
-            buffers.resize(*id, bytes, false);
-    }
+    ensure_buffer(buffers, built_position_, "skin", "built positions", bytes);
+    ensure_buffer(buffers, built_position_low_, "skin", "built positions (low)", bytes);
     remembered_count_ = particles.count;
     if (particles.count == 0)
         return;
