@@ -18,6 +18,7 @@ PACKAGES=(
   pocl-opencl-icd ocl-icd-opencl-dev opencl-clhpp-headers opencl-c-headers clinfo
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libglfw3-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
+  libglew-dev libstb-dev libgl-dev libgl1-mesa-dri xvfb xauth
 )
 
 install_deps() {

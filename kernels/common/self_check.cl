@@ -44,6 +44,7 @@ __kernel void shared_layout(__global uint* out) {
     vp_grid_params grid;
     vp_contact_params contact;
     vp_dem_params dem;
+    vp_sph_params sph;
     out[0] = VP_SHARED_LAYOUT_VERSION;
     out[1] = (uint)sizeof(vp_self_check_params);
     out[2] = VP_OFFSET_OF(self_check, offset);
@@ -60,4 +61,8 @@ __kernel void shared_layout(__global uint* out) {
     out[13] = VP_OFFSET_OF(dem, external_force);
     out[14] = VP_OFFSET_OF(dem, dt);
     out[15] = VP_OFFSET_OF(dem, material_count);
+    out[16] = (uint)sizeof(vp_sph_params);
+    out[17] = VP_OFFSET_OF(sph, dt);
+    out[18] = VP_OFFSET_OF(sph, viscosity);
+    out[19] = VP_OFFSET_OF(sph, equation_of_state);
 }

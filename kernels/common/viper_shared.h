@@ -29,7 +29,7 @@ typedef cl_float4 vp_float4;
 #endif
 
 /* Version of this header's layout; bump on any change so stale binaries are detected. */
-#define VP_SHARED_LAYOUT_VERSION 2
+#define VP_SHARED_LAYOUT_VERSION 3
 
 /* Work-group size the self-check and layout kernels are launched with. Fixed, because PoCL
  * JIT-compiles once per distinct local size (TOOLCHAIN.md). */
@@ -101,5 +101,37 @@ typedef struct vp_dem_params {
     vp_uint pad1;
     vp_uint pad2;
 } vp_dem_params;
+
+/* ---- SPH fluids (kernels/sph/, docs/sph.md) ------------------------------------------------ */
+
+#define VP_SPH_IDEAL_GAS 0u /* p = k (rho - rho0), Mueller et al. 2003 eq. 12 */
+#define VP_SPH_TAIT 1u      /* p = B ((rho/rho0)^gamma - 1), weakly compressible */
+
+/* Per-step constants of the SPH kernels (all particles of a fluid share m and h). */
+typedef struct vp_sph_params {
+    vp_float4 gravity;    /* xyz */
+    vp_float4 domain_min; /* xyz: lower corner of the tank (penalty walls on its six faces) */
+    vp_float4 domain_max; /* xyz: upper corner */
+    vp_float dt;
+    vp_float half_dt;
+    vp_float mass;                   /* particle mass m */
+    vp_float smoothing_length;       /* support radius h of the kernels */
+    vp_float rest_density;           /* rho0 */
+    vp_float gas_constant;           /* k of the ideal-gas law */
+    vp_float tait_stiffness;         /* B of the Tait law */
+    vp_float tait_exponent;          /* gamma of the Tait law */
+    vp_float viscosity;              /* mu */
+    vp_float surface_tension;        /* sigma (0: off) */
+    vp_float surface_threshold;      /* |n| below which no surface force acts */
+    vp_float wall_distance;          /* walls push particles closer than this to a face */
+    vp_float wall_stiffness;         /* acceleration per unit penetration (1/s^2) */
+    vp_float wall_damping;           /* per unit approach speed inside the range (1/s) */
+    vp_uint equation_of_state;       /* VP_SPH_IDEAL_GAS or VP_SPH_TAIT */
+    vp_uint clamp_negative_pressure; /* 1: p = max(p, 0) (free surfaces, docs/sph.md) */
+    vp_uint particle_count;
+    vp_float pressure_gradient_scale; /* multiplies grad W_spiky in the pressure force */
+    vp_uint pad1;
+    vp_uint pad2;
+} vp_sph_params;
 
 #endif /* VIPER_KERNELS_COMMON_VIPER_SHARED_H */

@@ -1,6 +1,11 @@
 # The `viper` command (layer 5: on top of everything; nothing includes it).
 find_package(CLI11 REQUIRED)
-add_executable(viper main.cpp info_command.cpp run_command.cpp)
+add_executable(viper main.cpp info_command.cpp run_command.cpp run_sph.cpp)
 target_link_libraries(viper PRIVATE viper::simulators CLI11::CLI11)
 viper_set_warnings(viper)
+if(VIPER_BUILD_VIEWER)
+  target_sources(viper PRIVATE view_command.cpp)
+  target_link_libraries(viper PRIVATE viper::viewer)
+  target_compile_definitions(viper PRIVATE VIPER_HAS_VIEWER)
+endif()
 install(TARGETS viper EXPORT viperTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -11,4 +11,7 @@ void add_info_command(CLI::App& app);
 // `viper run [scene.json] --steps N --device D --out DIR --format F --every K ...`: a DEM run.
 void add_run_command(CLI::App& app);
 
+// `viper view [scene.json] --frames N --screenshot out.png --size WxH --effects ...`: the viewer.
+void add_view_command(CLI::App& app);
+
 }  // namespace viper::cli

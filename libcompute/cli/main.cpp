@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     viper::cli::add_info_command(app);
     viper::cli::add_run_command(app);
+#ifdef VIPER_HAS_VIEWER
+    viper::cli::add_view_command(app);
+#endif
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

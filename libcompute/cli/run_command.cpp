@@ -12,8 +12,10 @@
 #include <string>
 
 #include "libcompute/cli/commands.hpp"
+#include "libcompute/cli/run_support.hpp"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_simulator.hpp"
+#include "libcompute/simulators/labsphere/labsphere_data.hpp"
 #include "libcompute/simulators/output/checkpoint.hpp"
 #include "libcompute/simulators/output/frame_writer.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
@@ -21,80 +23,6 @@
 namespace viper::cli {
 
 namespace {
-
-struct RunOptions {
-    std::string scene;  // empty: the embedded default scene
-    std::optional<std::uint64_t> steps;
-    std::string device;
-    std::optional<std::string> out;
-    std::optional<std::string> format;
-    std::optional<std::uint64_t> every;
-    std::optional<std::string> broadphase;  // else the scene's, else DemOptions' default
-    std::optional<std::string> rebuild;
-    std::optional<float> offset;
-    std::optional<float> max_speed;
-    // Else the scene's "run.program", else "fast": bit-identical to the thesis program (the
-    // library's reference default) and several times faster (docs/dem.md).
-    std::optional<std::string> program;
-    std::string checkpoint;  // file to write
-    std::uint64_t checkpoint_every = 0;
-    std::string restart;  // checkpoint to continue from
-    bool quiet = false;
-};
-
-using Clock = std::chrono::steady_clock;
-
-// One progress line: steps/s, particle-steps/s, ETA. Rewritten in place on a terminal, a line
-// per ~10% otherwise (logs, CI).
-class Progress {
-  public:
-    Progress(std::uint64_t first, std::uint64_t last, std::size_t particles, bool quiet)
-        : first_(first),
-          last_(last),
-          particles_(particles),
-          quiet_(quiet),
-          terminal_(isatty(fileno(stderr)) != 0),
-          start_(Clock::now()),
-          shown_(start_) {}
-
-    void update(std::uint64_t step, bool force = false) {
-        if (quiet_)
-            return;
-        const auto now = Clock::now();
-        const double done = double(step - first_);
-        const double total = double(std::max<std::uint64_t>(last_ - first_, 1));
-        const int decile = int(10 * done / total);
-        if (!force &&
-            (terminal_ ? now - shown_ < std::chrono::milliseconds(250) : decile == last_decile_))
-            return;
-        shown_ = now;
-        shown_step_ = step;
-        last_decile_ = decile;
-        const double seconds = std::chrono::duration<double>(now - start_).count();
-        const double rate = seconds > 0 ? done / seconds : 0;
-        const double eta = rate > 0 ? (total - done) / rate : 0;
-        std::fprintf(
-            stderr, "%sstep %llu/%llu (%3.0f%%)  %.0f steps/s  %.3g particle-steps/s  ETA %.1f s%s",
-            terminal_ ? "\r" : "", static_cast<unsigned long long>(step),
-            static_cast<unsigned long long>(last_), 100 * done / total, rate,
-            rate * double(particles_), eta, terminal_ ? "   " : "\n");
-        std::fflush(stderr);
-    }
-    void finish(std::uint64_t step) {
-        update(step, true);
-        if (!quiet_ && terminal_)
-            std::fputc('\n', stderr);
-    }
-    double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
-
-  private:
-    std::uint64_t first_, last_;
-    std::size_t particles_;
-    bool quiet_, terminal_;
-    Clock::time_point start_, shown_;
-    int last_decile_ = -1;
-    std::uint64_t shown_step_ = UINT64_MAX;
-};
 
 // Closing summary: energies, largest overlap and speed, from the host copy of the state.
 void print_summary(const DataSet& set, const dem::DemSimulator& simulator, double seconds,
@@ -130,6 +58,12 @@ void print_summary(const DataSet& set, const dem::DemSimulator& simulator, doubl
     std::printf("  max overlap          %.4g %% of a radius\n", 100 * max_overlap);
     std::printf("  max velocity         %.6g m/s\n", max_speed);
     std::printf("  outside the domain   %u spheres\n", simulator.spheres_outside_domain());
+    if (labsphere::sink_count(set) > 0) {
+        std::printf("  captured in sinks   ");
+        for (const auto count : labsphere::captured_counts(set))
+            std::printf(" %u", count);
+        std::printf(" (of %zu spheres)\n", spheres.size());
+    }
     const auto& policy = simulator.rebuild_schedule().policy();
     std::printf("  neighbour search     %s, rebuild %s, offset %.3g r_max: %llu builds",
                 std::string(simulator.broadphase().name()).c_str(),
@@ -149,6 +83,10 @@ void print_summary(const DataSet& set, const dem::DemSimulator& simulator, doubl
 void run(const RunOptions& options) {
     scene::Scene loaded =
         options.scene.empty() ? scene::load_default_scene() : scene::load_scene(options.scene);
+    if (loaded.simulator == "sph") {
+        run_sph(options, std::move(loaded));
+        return;
+    }
     if (!options.quiet)
         std::cerr << scene::summary(loaded);
     for (const auto& warning : loaded.warnings)
@@ -157,18 +95,23 @@ void run(const RunOptions& options) {
     DataSets data_sets = std::move(loaded.data_sets);
     dem::DemOptions dem_options;
     // The command line overrides the scene's "run.broadphase", which overrides the defaults.
-    const auto& chosen = loaded.run.broadphase;
-    dem_options.broadphase =
-        options.broadphase.value_or(chosen.method.value_or(dem_options.broadphase));
-    RebuildOverrides rebuild = chosen.rebuild;
-    if (options.rebuild)
-        rebuild.rule = parse_rebuild_rule(*options.rebuild);
-    if (options.offset)
-        rebuild.offset_fraction = options.offset;
-    if (options.max_speed)
-        rebuild.max_speed = options.max_speed;
-    dem_options.rebuild = with_overrides(default_rebuild_policy(dem_options.broadphase), rebuild);
+    const auto broadphase = choose_broadphase(options, loaded, dem_options.broadphase);
+    dem_options.broadphase = broadphase.method;
+    dem_options.rebuild = broadphase.rebuild;
     dem_options.program = options.program.value_or(loaded.run.program.value_or("fast"));
+    // The fast program has no LabSphere steps (docs/labsphere.md): such scenes default to the
+    // thesis program; asking for fast explicitly gets the simulator's refusal.
+    if (!options.program && !loaded.run.program) {
+        bool labsphere_objects = false;
+        for (const DataSet& set : data_sets.all())
+            labsphere_objects = labsphere_objects || labsphere::has_labsphere_objects(set);
+        if (labsphere_objects) {
+            dem_options.program = "thesis";
+            std::cerr << "the scene has LabSphere objects (wedges, sinks, double-sphere "
+                         "boundary): running the thesis program (the fast one has no such "
+                         "steps)\n";
+        }
+    }
     if (dem_options.program == "fast" && dem_options.rebuild->rule == RebuildRule::fixed_skip)
         std::cerr << "warning: the fast program rebuilds its lists by displacement, never later "
                      "than fixed_skip would; use --program thesis for the thesis's fixed skip\n";
@@ -188,81 +131,58 @@ void run(const RunOptions& options) {
     simulator.set_clock(resumed.step, resumed.time);
 
     const std::uint64_t steps = options.steps.value_or(loaded.run.steps.value_or(1000));
-    const auto scene_output = loaded.run.output;
-    const std::uint64_t every = options.every.value_or(scene_output ? scene_output->every : 0);
-    std::unique_ptr<output::FrameWriter> writer;
-    if (options.out || (scene_output && every > 0)) {
+    const auto chosen_outputs = choose_outputs(options, loaded, dem::kSpheres, "dem");
+    const RunOutputs& outputs = chosen_outputs.outputs;
+    auto& set = simulator.data_sets().active();
+    const double seconds =
+        run_with_outputs(simulator, steps, outputs, set.group(dem::kSpheres).size(), options.quiet);
+    print_summary(set, simulator, seconds, steps);
+}
+
+}  // namespace
+
+ChosenBroadphase choose_broadphase(const RunOptions& options, const scene::Scene& scene,
+                                   const std::string& fallback) {
+    const auto& chosen = scene.run.broadphase;
+    ChosenBroadphase result;
+    result.method = options.broadphase.value_or(chosen.method.value_or(fallback));
+    RebuildOverrides rebuild = chosen.rebuild;
+    if (options.rebuild)
+        rebuild.rule = parse_rebuild_rule(*options.rebuild);
+    if (options.offset)
+        rebuild.offset_fraction = options.offset;
+    if (options.max_speed)
+        rebuild.max_speed = options.max_speed;
+    result.rebuild = with_overrides(default_rebuild_policy(result.method), rebuild);
+    return result;
+}
+
+ChosenOutputs choose_outputs(const RunOptions& options, const scene::Scene& scene,
+                             const std::string& group, const std::string& simulator) {
+    ChosenOutputs chosen;
+    RunOutputs& outputs = chosen.outputs;
+    outputs.simulator = simulator;
+    const auto scene_output = scene.run.output;
+    outputs.every = options.every.value_or(scene_output ? scene_output->every : 0);
+    if (options.out || (scene_output && outputs.every > 0)) {
         const auto format = output::format_from_string(
             options.format.value_or(scene_output ? scene_output->format : "vtp"));
         const auto directory =
             options.out.value_or(scene_output ? scene_output->directory : "output");
-        writer = output::make_writer(
-            format, directory, loaded.name,
-            {.group = dem::kSpheres, .binary = scene_output ? scene_output->binary : true});
+        chosen.writer = output::make_writer(
+            format, directory, scene.name,
+            {.group = group, .binary = scene_output ? scene_output->binary : true});
+        outputs.writer = chosen.writer.get();
     }
-    std::string checkpoint_path = options.checkpoint;
-    std::uint64_t checkpoint_every = options.checkpoint_every;
-    if (checkpoint_path.empty() && loaded.run.checkpoint) {
-        checkpoint_path = loaded.run.checkpoint->path;
-        checkpoint_every = checkpoint_every ? checkpoint_every : loaded.run.checkpoint->every;
+    outputs.checkpoint_path = options.checkpoint;
+    outputs.checkpoint_every = options.checkpoint_every;
+    if (outputs.checkpoint_path.empty() && scene.run.checkpoint) {
+        outputs.checkpoint_path = scene.run.checkpoint->path;
+        if (outputs.checkpoint_every == 0)
+            outputs.checkpoint_every = scene.run.checkpoint->every;
     }
-
-    auto& set = simulator.data_sets().active();
-    const auto write_frame = [&] {
-        simulator.copy_to_host();
-        writer->write(set, {simulator.steps(), simulator.time()});
-    };
-    const auto write_checkpoint = [&] {
-        simulator.copy_to_host();
-        output::save_checkpoint(checkpoint_path, simulator.data_sets(),
-                                {simulator.steps(), simulator.time(), {{"simulator", "dem"}}});
-    };
-
-    const auto first = simulator.steps();
-    const auto last = first + steps;
-    Progress progress(first, last, set.group(dem::kSpheres).size(), options.quiet);
-    if (writer && every > 0 && first == 0)
-        write_frame();
-    try {
-        while (simulator.steps() < last) {
-            // Run to the next frame, checkpoint or progress report, whichever comes first.
-            std::uint64_t next = std::min<std::uint64_t>(last, simulator.steps() + 100);
-            if (writer && every > 0)
-                next = std::min(next, (simulator.steps() / every + 1) * every);
-            if (!checkpoint_path.empty() && checkpoint_every > 0)
-                next =
-                    std::min(next, (simulator.steps() / checkpoint_every + 1) * checkpoint_every);
-            simulator.run_iterations(next - simulator.steps());
-            progress.update(simulator.steps());
-            if (writer && every > 0 && simulator.steps() % every == 0)
-                write_frame();
-            if (!checkpoint_path.empty() && checkpoint_every > 0 &&
-                simulator.steps() % checkpoint_every == 0)
-                write_checkpoint();
-        }
-    } catch (const Error&) {
-        progress.finish(simulator.steps());
-        // Keep what was computed: the last state goes to the checkpoint file if one was asked
-        // for, under a name that does not overwrite the last good one.
-        if (!checkpoint_path.empty()) {
-            checkpoint_path += ".failed";
-            try {
-                write_checkpoint();
-                std::cerr << "state at the failure saved to " << checkpoint_path << "\n";
-            } catch (const Error& error) {
-                std::cerr << "could not save the state at the failure: " << error.what() << "\n";
-            }
-        }
-        throw;
-    }
-    progress.finish(simulator.steps());
-    if (!checkpoint_path.empty())
-        write_checkpoint();
-    simulator.copy_to_host();
-    print_summary(set, simulator, progress.seconds(), steps);
+    return chosen;
 }
-
-}  // namespace
 
 void add_run_command(CLI::App& app) {
     auto options = std::make_shared<RunOptions>();
@@ -287,8 +207,9 @@ void add_run_command(CLI::App& app) {
         ->check(CLI::PositiveNumber);
     command
         ->add_option("--program", options->program,
-                     "Step program: fast (default), thesis (the reference), fused (docs/dem.md)")
-        ->check(CLI::IsMember({"thesis", "fused", "fast"}));
+                     "Step program: DEM fast (default), thesis (the reference), fused "
+                     "(docs/dem.md); SPH readable, fast (default, docs/sph.md)")
+        ->check(CLI::IsMember({"thesis", "fused", "fast", "readable"}));
     command->add_option("--checkpoint", options->checkpoint, "Checkpoint file to write");
     command->add_option("--checkpoint-every", options->checkpoint_every,
                         "Write the checkpoint every K steps (and at the end)");

@@ -5,5 +5,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 viper_add_library(viper_simulators EXPORT_NAME simulators
   FOLDERS ${CMAKE_CURRENT_SOURCE_DIR}/dem ${CMAKE_CURRENT_SOURCE_DIR}/scene
           ${CMAKE_CURRENT_SOURCE_DIR}/output ${CMAKE_CURRENT_SOURCE_DIR}/sph
+          ${CMAKE_CURRENT_SOURCE_DIR}/labsphere
   PUBLIC_LIBS viper::compute viper::broadphase viper::integrators
               nlohmann_json::nlohmann_json Eigen3::Eigen)

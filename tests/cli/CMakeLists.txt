@@ -51,3 +51,38 @@ add_test(NAME cli.run_unknown_broadphase_lists_the_methods
 set_tests_properties(cli.run_unknown_broadphase_lists_the_methods PROPERTIES
   ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "unknown broad phase 'octree' \\(known: binning, neighbour_lists, compound, uniform_grid, hash_grid, projected_grid\\)")
+
+# SPH scenes (docs/sph.md): the example dam break runs, writes frames with density and pressure,
+# and reports the fluid; an SPH scene refuses DEM-only frame formats.
+add_test(NAME cli.run_sph_dam_break_writes_density_and_pressure
+         COMMAND viper run ${PROJECT_SOURCE_DIR}/docs/examples/sph_dam_break.json --steps 40
+                 --every 20 --format csv --out ${CMAKE_CURRENT_BINARY_DIR}/sph-frames)
+set_tests_properties(cli.run_sph_dam_break_writes_density_and_pressure PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "fluid: 4800 particles.*summary after step 40.*density +min.*max pressure.*0 of 4 checks over a limit")
+add_test(NAME cli.run_sph_frame_has_density_and_pressure_columns
+         COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/sph-frames/sph_dam_break_00000040.csv)
+set_tests_properties(cli.run_sph_frame_has_density_and_pressure_columns PROPERTIES
+  DEPENDS cli.run_sph_dam_break_writes_density_and_pressure
+  PASS_REGULAR_EXPRESSION "^id,x,y,z,[^\n]*density[^\n]*pressure")
+add_test(NAME cli.run_sph_refuses_lammps_frames
+         COMMAND viper run ${PROJECT_SOURCE_DIR}/docs/examples/sph_dam_break.json --steps 1
+                 --every 1 --format lammps --out ${CMAKE_CURRENT_BINARY_DIR}/sph-lammps)
+set_tests_properties(cli.run_sph_refuses_lammps_frames PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "SPH frames are written as vtp or csv")
+# An SPH run restarted from its checkpoint continues bit for bit (docs/sph.md).
+add_test(NAME cli.run_sph_restart_bit_identically
+         COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper>
+                 -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/small_sph_scene.json
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sph-restart "-DFORMATS=vtk csv"
+                 -DPREFIX=small_sph -P ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.cmake)
+set_tests_properties(cli.run_sph_restart_bit_identically PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}")
+
+# The LabSphere example (docs/labsphere.md) runs (its scene asks for the thesis program) and
+# reports the sinks' captured counts.
+add_test(NAME cli.run_labsphere_example
+         COMMAND viper run ${PROJECT_SOURCE_DIR}/docs/examples/labsphere.json --steps 50)
+set_tests_properties(cli.run_labsphere_example PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "19 wedges, 2 sinks.*summary after step 50.*captured in sinks +0 0 \\(of 3 spheres\\)")

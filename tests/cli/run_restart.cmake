@@ -2,13 +2,22 @@
 # 1. 60 steps straight, checkpoint at the end (straight.ckp).
 # 2. 30 steps with a checkpoint (half.ckp), then --restart half.ckp for 30 more (resumed.ckp).
 # resumed.ckp must equal straight.ckp byte for byte (same device: docs/dem.md, determinism).
-# 3. Frames in each format exist and are non-empty.
+# 3. Frames in each format of FORMATS (default: all four) exist and are non-empty; PREFIX is the
+#    scene's name (frames are <PREFIX>_<step>.<ext>, default "small").
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "failed (${status}): ${ARGN}\n${out}${err}")
   endif()
 endfunction()
+
+if(NOT DEFINED FORMATS)
+  set(FORMATS vtk lammps xyz csv)
+endif()
+if(NOT DEFINED PREFIX)
+  set(PREFIX small)
+endif()
+separate_arguments(FORMATS)
 
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -22,15 +31,15 @@ if(different)
   message(FATAL_ERROR "a run restarted from a checkpoint differs from the uninterrupted run")
 endif()
 
-foreach(format vtk lammps xyz csv)
+foreach(format ${FORMATS})
   run(${VIPER} run ${SCENE} --steps 20 --quiet --out ${WORK}/${format} --format ${format} --every 10)
-  file(GLOB frames ${WORK}/${format}/small_*)
+  file(GLOB frames ${WORK}/${format}/${PREFIX}_*)
   list(LENGTH frames count)
   if(count LESS 3)
     message(FATAL_ERROR "${format}: expected frames at steps 0, 10, 20, found: ${frames}")
   endif()
 endforeach()
-if(NOT EXISTS ${WORK}/vtk/small.pvd)
+if(NOT EXISTS ${WORK}/vtk/${PREFIX}.pvd)
   message(FATAL_ERROR "vtk: no .pvd collection for ParaView")
 endif()
 

@@ -1,10 +1,14 @@
 #include "golden/golden_cases.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <numbers>
 #include <sstream>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/labsphere/labsphere_scene.hpp"
 #include "simulators/dem/dem_scenarios.hpp"
 
 namespace viper::golden {
@@ -35,6 +39,41 @@ DataSet walls_polydisperse_at_1000() {
     return dem::scenarios::wall_contact_scene(o);
 }
 
+// The LabSphere maze (docs/labsphere.md, seed 7: 19 wedges, 2 sinks, the double sphere) with
+// its 3 players thrown at the southern cap and the meridian walls of the start cell, so wedge,
+// boundary and sphere contacts all act within the 100 steps.
+DataSet labsphere_maze() {
+    const auto maze = labsphere::generate_maze({.seed = 7});
+    DataSet set("labsphere_maze");
+    dem::StepParameters parameters;
+    parameters.dt = maze.settings.dt;
+    parameters.gravity = {0, -maze.settings.gravity, 0};
+    dem::make_dem_data_set(set, parameters);
+    dem::add_material(set, maze.settings.material);
+    labsphere::add_maze(set, maze);
+    auto& spheres = set.group(dem::kSpheres);
+    const double latitude = -46 * std::numbers::pi / 180;
+    for (std::size_t i = 0; i < spheres.size(); ++i) {
+        const double longitude = (12 + 18 * double(i)) * std::numbers::pi / 180;
+        const double shell = i % 2 ? 3.7 : 3.3;
+        const double out[3] = {std::cos(latitude) * std::cos(longitude), std::sin(latitude),
+                               std::cos(latitude) * std::sin(longitude)};
+        const double south[3] = {std::sin(latitude) * std::cos(longitude), -std::cos(latitude),
+                                 std::sin(latitude) * std::sin(longitude)};
+        Float3 x{}, v{};
+        float* xs[3] = {&x.x, &x.y, &x.z};
+        float* vs[3] = {&v.x, &v.y, &v.z};
+        for (int c = 0; c < 3; ++c) {
+            *xs[c] = static_cast<float>(shell * out[c]);
+            *vs[c] = static_cast<float>(4 * south[c] + (i % 2 ? 2 : -2) * out[c]);
+        }
+        spheres.attribute("position").set(i, x);
+        spheres.attribute("position_low").set(i, Float3{});
+        spheres.attribute("velocity").set(i, v);
+    }
+    return set;
+}
+
 }  // namespace
 
 const std::vector<Case>& cases() {
@@ -42,6 +81,7 @@ const std::vector<Case>& cases() {
         {"random_origin", 100, 25, random_at_origin},
         {"dense_lattice_1000", 100, 25, dense_lattice_at_1000},
         {"walls_polydisperse_1000", 100, 25, walls_polydisperse_at_1000},
+        {"labsphere_maze", 100, 25, labsphere_maze},
     };
     return all;
 }
@@ -113,6 +153,25 @@ std::string read_file(const std::filesystem::path& path) {
     std::ostringstream content;
     content << in.rdbuf();
     return content.str();
+}
+
+std::map<std::string, std::string> recorded_checksums(const std::filesystem::path& directory) {
+    std::map<std::string, std::string> result;
+    std::istringstream in(read_file(directory / "checksums.txt"));
+    std::string hash, file;
+    while (in >> hash >> file)
+        result[file] = hash;
+    return result;
+}
+
+void write_golden(const std::filesystem::path& directory, const Trajectory& trajectory,
+                  std::ostream& checksums) {
+    const auto text = format_trajectory(trajectory);
+    const auto file = trajectory.name + ".golden";
+    std::ofstream(directory / file, std::ios::binary) << text;
+    checksums << checksum(text) << "  " << file << "\n";
+    std::printf("%s: %zu objects, %zu frames, %zu bytes\n", file.c_str(), trajectory.spheres,
+                trajectory.frames.size(), text.size());
 }
 
 }  // namespace viper::golden

@@ -7,6 +7,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -45,5 +47,10 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source);
 // FNV-1a 64 of a file's bytes, as 16 hex digits (checksums.txt: "<hash>  <file>").
 std::string checksum(const std::string& bytes);
 std::string read_file(const std::filesystem::path& path);
+// checksums.txt of `directory`: file name → hash.
+std::map<std::string, std::string> recorded_checksums(const std::filesystem::path& directory);
+// Writes <directory>/<name>.golden and appends its line to `checksums` (make_golden).
+void write_golden(const std::filesystem::path& directory, const Trajectory& trajectory,
+                  std::ostream& checksums);
 
 }  // namespace viper::golden

@@ -22,17 +22,8 @@ namespace {
 
 const std::filesystem::path kDirectory = VIPER_GOLDEN_DIR;
 
-std::map<std::string, std::string> recorded_checksums() {
-    std::map<std::string, std::string> result;
-    std::istringstream in(read_file(kDirectory / "checksums.txt"));
-    std::string hash, file;
-    while (in >> hash >> file)
-        result[file] = hash;
-    return result;
-}
-
 TEST(GoldenFiles, AreTheGeneratedOnesAndSmall) {
-    const auto checksums = recorded_checksums();
+    const auto checksums = recorded_checksums(kDirectory);
     std::size_t total = 0;
     for (const auto& c : cases()) {
         const auto file = c.name + ".golden";

@@ -33,9 +33,13 @@ static_assert(sizeof(vp_dem_params) == 64 && alignof(vp_dem_params) == 16);
 static_assert(offsetof(vp_dem_params, external_force) == 16);
 static_assert(offsetof(vp_dem_params, dt) == 32);
 static_assert(offsetof(vp_dem_params, material_count) == 48);
+static_assert(sizeof(vp_sph_params) == 128 && alignof(vp_sph_params) == 16);
+static_assert(offsetof(vp_sph_params, dt) == 48);
+static_assert(offsetof(vp_sph_params, viscosity) == 80);
+static_assert(offsetof(vp_sph_params, equation_of_state) == 104);
 
 // What the shared_layout kernel (kernels/common/self_check.cl) must report, in its order.
-inline constexpr std::array<std::uint32_t, 16> kSharedLayout = {
+inline constexpr std::array<std::uint32_t, 20> kSharedLayout = {
     VP_SHARED_LAYOUT_VERSION,
     sizeof(vp_self_check_params),
     offsetof(vp_self_check_params, offset),
@@ -52,6 +56,10 @@ inline constexpr std::array<std::uint32_t, 16> kSharedLayout = {
     offsetof(vp_dem_params, external_force),
     offsetof(vp_dem_params, dt),
     offsetof(vp_dem_params, material_count),
+    sizeof(vp_sph_params),
+    offsetof(vp_sph_params, dt),
+    offsetof(vp_sph_params, viscosity),
+    offsetof(vp_sph_params, equation_of_state),
 };
 
 }  // namespace viper

@@ -26,32 +26,6 @@ Float3 to_float3(const Vec3<Real>& v) {
     return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
 }
 
-// The contact law of docs/dem.md for one contact, forces on i. `n` points from j to i,
-// `v_rel` = v_i − v_j, `spin` = R_i ω_i + R_j ω_j (lever arms are the radii, as in LAMMPS).
-template <class Real>
-ContactForce<Real> contact_law(const Vec3<Real>& n, Real overlap, const Vec3<Real>& v_rel,
-                               const Vec3<Real>& spin, Real radius_i,
-                               const ReferencePair<Real>& p) {
-    ContactForce<Real> contact;
-    contact.overlap = overlap;
-    // Normal: F_n = max(0, k ξ + c ξ̇) with ξ̇ = −v_rel·n (no attraction: clamped).
-    const Real normal_speed = v_rel.dot(n);
-    const Real xi_dot = -normal_speed;
-    const Real fn = std::max(Real(0), p.stiffness * overlap + p.normal_damping * xi_dot);
-    contact.force = fn * n;
-    // Slip of the contact point, then Haff & Werner (1986): F_t = −min(c_t|v_t|, μ F_n) v_t/|v_t|.
-    const Vec3<Real> v_t = (v_rel - normal_speed * n) - spin.cross(n);
-    const Real slip = v_t.norm();
-    if (slip > 0) {
-        const Real ft = std::min(p.tangential_damping * slip, p.friction * fn);
-        const Vec3<Real> tangential = -(ft / slip) * v_t;
-        contact.force += tangential;
-        // The force acts at x_i − R_i n: T_i = −R_i n × F_t.
-        contact.torque = -radius_i * n.cross(tangential);
-    }
-    return contact;
-}
-
 // A uniform grid over the exact centres with cells of at least the largest diameter, so every
 // contact partner of a sphere lies in its own or one of the 26 adjacent cells.
 class Grid {
@@ -190,6 +164,33 @@ void half_kick(ReferenceSystem<Real>& s) {
 }
 
 }  // namespace
+
+// ---- the contact law ----
+
+// The contact law of docs/dem.md (declared in the header so other object types reuse it).
+template <class Real>
+ContactForce<Real> contact_law(const Vec3<Real>& n, Real overlap, const Vec3<Real>& v_rel,
+                               const Vec3<Real>& spin, Real radius_i,
+                               const ReferencePair<Real>& p) {
+    ContactForce<Real> contact;
+    contact.overlap = overlap;
+    // Normal: F_n = max(0, k ξ + c ξ̇) with ξ̇ = −v_rel·n (no attraction: clamped).
+    const Real normal_speed = v_rel.dot(n);
+    const Real xi_dot = -normal_speed;
+    const Real fn = std::max(Real(0), p.stiffness * overlap + p.normal_damping * xi_dot);
+    contact.force = fn * n;
+    // Slip of the contact point, then Haff & Werner (1986): F_t = −min(c_t|v_t|, μ F_n) v_t/|v_t|.
+    const Vec3<Real> v_t = (v_rel - normal_speed * n) - spin.cross(n);
+    const Real slip = v_t.norm();
+    if (slip > 0) {
+        const Real ft = std::min(p.tangential_damping * slip, p.friction * fn);
+        const Vec3<Real> tangential = -(ft / slip) * v_t;
+        contact.force += tangential;
+        // The force acts at x_i − R_i n: T_i = −R_i n × F_t.
+        contact.torque = -radius_i * n.cross(tangential);
+    }
+    return contact;
+}
 
 // ---- load / store ----
 
@@ -403,12 +404,19 @@ void prime(ReferenceSystem<Real>& s) {
 
 template <class Real>
 void step(ReferenceSystem<Real>& s) {
+    step(s, {});
+}
+
+template <class Real>
+void step(ReferenceSystem<Real>& s, const std::function<void(ReferenceSystem<Real>&)>& add_forces) {
     half_kick(s);  // 1. v, ω to n + 1/2
     for (std::size_t i = 0; i < s.size(); ++i) {
         advance_position<Real>(s.position[i], s.position_low[i], s.velocity[i], s.dt);
         advance_orientation<Real>(s.orientation[i], s.angular_velocity[i], s.dt);
     }
     compute_forces(s);  // 2.–5. at x_{n+1}, v_{n+1/2}, ω_{n+1/2}
+    if (add_forces)
+        add_forces(s);  // other object types (LabSphere), after step 5
     half_kick(s);       // 6. v, ω to n + 1
 }
 
@@ -519,6 +527,12 @@ Eigen::Vector3d total_angular_momentum(const ReferenceSystem<Real>& s) {
     template void compute_forces<Real>(ReferenceSystem<Real>&);                                   \
     template void prime<Real>(ReferenceSystem<Real>&);                                            \
     template void step<Real>(ReferenceSystem<Real>&);                                             \
+    template void step<Real>(ReferenceSystem<Real>&,                                              \
+                             const std::function<void(ReferenceSystem<Real>&)>&);                 \
+    template ContactForce<Real> contact_law<Real>(                                                \
+        const typename ReferenceSystem<Real>::Vec3&, Real,                                        \
+        const typename ReferenceSystem<Real>::Vec3&, const typename ReferenceSystem<Real>::Vec3&, \
+        Real, const ReferencePair<Real>&);                                                        \
     template double kinetic_energy<Real>(const ReferenceSystem<Real>&);                           \
     template double potential_energy<Real>(const ReferenceSystem<Real>&);                         \
     template double elastic_energy<Real>(const ReferenceSystem<Real>&);                           \

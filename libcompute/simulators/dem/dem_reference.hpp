@@ -27,6 +27,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string_view>
 #include <vector>
 
@@ -114,6 +115,14 @@ struct ContactForce {
     Real overlap = 0;  // ξ; the contact exists when > 0 (force and torque are 0 otherwise)
     bool touching() const { return overlap > 0; }
 };
+// The contact law for one contact, force and torque on i: `n` the unit normal from j to i,
+// `overlap` ξ > 0, `v_rel` = v_i − v_j, `spin` = R_i ω_i + R_j ω_j (lever arms are the radii,
+// as in LAMMPS). Other object types (LabSphere wedges and boundary) reuse it.
+template <class Real>
+ContactForce<Real> contact_law(const typename ReferenceSystem<Real>::Vec3& n, Real overlap,
+                               const typename ReferenceSystem<Real>::Vec3& v_rel,
+                               const typename ReferenceSystem<Real>::Vec3& spin, Real radius_i,
+                               const ReferencePair<Real>& pair);
 // Contact of sphere i with sphere j (force and torque on i). Coincident centres give no force.
 template <class Real>
 ContactForce<Real> sphere_contact(const ReferenceSystem<Real>& system, std::size_t i,
@@ -132,6 +141,11 @@ void prime(ReferenceSystem<Real>& system);
 // One full step n → n+1 (steps 1–6). Requires forces of the current state (prime or step).
 template <class Real>
 void step(ReferenceSystem<Real>& system);
+// The same with add_forces(system) called after step 5, before the closing half kick: the
+// forces of other object types (LabSphere wedges, sinks), in the thesis program's order.
+template <class Real>
+void step(ReferenceSystem<Real>& system,
+          const std::function<void(ReferenceSystem<Real>&)>& add_forces);
 
 // ---- diagnostics (double, from the exact centres) ----
 template <class Real>

@@ -9,6 +9,8 @@
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/runtime/opencl/buffer_manager.hpp"
 #include "libcompute/runtime/opencl/kernel_manager.hpp"
+#include "libcompute/simulators/labsphere/labsphere.hpp"
+#include "libcompute/simulators/labsphere/labsphere_data.hpp"
 
 namespace viper::dem {
 
@@ -25,10 +27,21 @@ constexpr const char* kCopyToHost = "copy to host";
 constexpr const char* kCheck = "check for failures";
 constexpr const char* kForces = "forces";       // reset + sphere + boundary collisions + gravity
 constexpr const char* kFastStep = "fast step";  // a whole step, dem_fast_step.hpp
+// LabSphere objects (labsphere.hpp): no-ops without a launch when the data set has none.
+constexpr const char* kDoubleSphere = "double sphere boundary";
+constexpr const char* kWedges = "wedge collisions";
+constexpr const char* kSinks = "sinks";
 // Overlap (of the smaller radius) beyond which the run stops: the contact model is no longer
 // meaningful and dt is almost certainly too large (docs/dem.md, guards).
 constexpr float kMaxOverlapRatio = 0.5f;
 constexpr vp_uint kNoFailure = 0xFFFFFFFFu;
+
+std::string fast_refusal(const std::string& data_set) {
+    return "data set '" + data_set +
+           "' has LabSphere objects (wedges, sinks or a double-sphere boundary), which the fast "
+           "program does not handle: run the thesis or fused program (DemOptions::program, "
+           "viper run --program thesis)";
+}
 
 // A domain bound beyond this is "unbounded": the grid then covers the spheres' bounding box.
 constexpr float kUnbounded = 1e29f;
@@ -117,6 +130,18 @@ DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptio
     sequence.register_step(kCheck, [this] { check_for_failures(); });
     sequence.register_step(kForces, [this] { forces(); });
     sequence.register_step(kFastStep, [this] { fast_step(); });
+    sequence.register_step(kDoubleSphere, [this] {
+        if (labsphere_)
+            labsphere_->double_sphere_boundary(labsphere_buffers(), labsphere_params());
+    });
+    sequence.register_step(kWedges, [this] {
+        if (labsphere_)
+            labsphere_->wedge_collisions(labsphere_buffers(), labsphere_params());
+    });
+    sequence.register_step(kSinks, [this] {
+        if (labsphere_)
+            labsphere_->apply_sinks(labsphere_buffers(), labsphere_params());
+    });
     sequence.program(program_named(options_.program));
 
     bind();
@@ -134,12 +159,28 @@ DemSimulator::~DemSimulator() {
 }
 
 std::vector<std::string> DemSimulator::thesis_program() {
-    return {kAdvancePositions,   kUpdateNeighbours, kResetForces,       kSphereCollisions,
-            kBoundaryCollisions, kGravity,          kAdvanceVelocities, kCheck};
+    return {kAdvancePositions,
+            kUpdateNeighbours,
+            kResetForces,
+            kSphereCollisions,
+            kBoundaryCollisions,
+            kGravity,
+            kDoubleSphere,
+            kWedges,
+            kSinks,
+            kAdvanceVelocities,
+            kCheck};
 }
 
 std::vector<std::string> DemSimulator::fused_program() {
-    return {kAdvancePositions, kUpdateNeighbours, kForces, kAdvanceVelocities, kCheck};
+    return {kAdvancePositions,
+            kUpdateNeighbours,
+            kForces,
+            kDoubleSphere,
+            kWedges,
+            kSinks,
+            kAdvanceVelocities,
+            kCheck};
 }
 
 // The fast step includes the neighbour-list update, the check for failures and the clock.
@@ -220,6 +261,17 @@ void DemSimulator::bind() {
     bound_ = std::move(b);
     rebuild_.invalidate();  // positions or counts may have changed on the host
     upload_pair_table();
+    // LabSphere objects: their steps exist only for data sets that have them (thesis §3.2).
+    if (labsphere::has_labsphere_objects(set)) {
+        if (!labsphere_)
+            labsphere_ = std::make_unique<labsphere::LabSphereSteps>(context_);
+        labsphere_->bind(set, options_.spheres);
+        const auto& steps = control_sequence().steps();
+        if (std::find(steps.begin(), steps.end(), kFastStep) != steps.end())
+            throw Error(fast_refusal(set.name()));
+    } else {
+        labsphere_.reset();
+    }
 }
 
 void DemSimulator::upload_pair_table() {
@@ -300,6 +352,7 @@ void DemSimulator::on_reset() {
 void DemSimulator::evaluate_forces() {
     update_neighbour_lists();
     forces();
+    labsphere_forces();
 }
 
 void DemSimulator::advance_positions_and_rotations() {
@@ -341,6 +394,36 @@ vp_dem_params dem_params(const DataSet& set, std::uint32_t spheres, std::uint32_
     return p;
 }
 }  // namespace
+
+labsphere::SphereBuffers DemSimulator::labsphere_buffers() const {
+    const auto& b = *bound_;
+    return {b.spheres,
+            b.translation.position,
+            b.translation.position_low,
+            b.velocity,
+            b.angular_velocity,
+            b.radius,
+            b.material,
+            b.translation.force,
+            b.rotation.torque,
+            b.max_overlap,
+            pair_table_};
+}
+
+vp_dem_params DemSimulator::labsphere_params() const {
+    const auto& b = *bound_;
+    return dem_params(data_sets().active(), b.spheres, b.walls, b.materials);
+}
+
+void DemSimulator::labsphere_forces() {
+    if (!labsphere_)
+        return;
+    const auto buffers = labsphere_buffers();
+    const auto params = labsphere_params();
+    labsphere_->double_sphere_boundary(buffers, params);
+    labsphere_->wedge_collisions(buffers, params);
+    labsphere_->apply_sinks(buffers, params);
+}
 
 // Both contact kernels take the sphere state first and the pair table, force, torque,
 // max_overlap and parameters last (kernels/dem/dem.cl); `first_tail` is where the tail begins.
@@ -483,6 +566,8 @@ FastStepBinding DemSimulator::fast_binding() const {
 
 void DemSimulator::fast_step() {
     const auto& set = data_sets().active();
+    if (labsphere_)
+        throw Error(fast_refusal(set.name()));
     const auto& b = *bound_;
     if (!fast_)
         fast_ = std::make_unique<DemFastStep>(context_, options_.fast_step_width);

@@ -10,6 +10,9 @@
 //   "gravity"                           F += m g + F_ext
 //   "advance velocities"                v += dt/2 F/m, w += dt/2 T/I
 //   "forces"                            the four force steps above in one kernel, same bits
+//   "double sphere boundary", "wedge collisions", "sinks"
+//                                       LabSphere objects (thesis §7.1, docs/labsphere.md), after
+//                                       gravity; launched only when the data set has them
 //   "check for failures"                stops with step and sphere id on NaN/Inf or an overlap
 //                                       above 50% of a radius; counts spheres outside the domain
 //   "copy to host"                      (not programmed by default; see copy_to_host())
@@ -44,6 +47,7 @@
 #include "libcompute/runtime/simulator/simulator.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
 #include "libcompute/simulators/dem/dem_fast_step.hpp"
+#include "libcompute/simulators/labsphere/labsphere.hpp"
 
 namespace viper::dem {
 
@@ -91,6 +95,10 @@ class DemSimulator final : public Simulator {
     const RebuildSchedule& rebuild_schedule() const { return rebuild_; }
     // The fast program's driver once it has run (else null), for its diagnostics.
     const DemFastStep* fast_step_driver() const { return fast_.get(); }
+    // The LabSphere steps of the active data set (wedges, sinks, double-sphere boundary), or
+    // null when it has none (then nothing of them runs). Its captured_counts() reads the sinks'
+    // counters from the device.
+    const labsphere::LabSphereSteps* labsphere() const { return labsphere_.get(); }
     // Spheres whose centre was outside [domain_min, domain_max] at the last check.
     std::uint32_t spheres_outside_domain() const { return spheres_outside_; }
     ComputeContext& context() { return context_; }
@@ -120,6 +128,9 @@ class DemSimulator final : public Simulator {
     void forces();
     void advance_velocities();
     void check_for_failures();
+    void labsphere_forces();  // the three LabSphere steps, for the force evaluation before a step
+    labsphere::SphereBuffers labsphere_buffers() const;
+    vp_dem_params labsphere_params() const;
     [[noreturn]] void report_failure(std::uint32_t sphere, std::uint32_t failure);
     FastStepBinding fast_binding() const;
     void fast_step();
@@ -136,9 +147,10 @@ class DemSimulator final : public Simulator {
     std::uint32_t spheres_outside_ = 0;
     BufferId pair_table_ = kNoBuffer;
     std::unique_ptr<Bound> bound_;
-    std::unique_ptr<DemFastStep> fast_;  // built on the first fast step
-    bool rebind_ = false;                // groups resized, data set switched or reset
-    bool reprime_ = false;               // forces must be evaluated again (switch, reset)
+    std::unique_ptr<DemFastStep> fast_;                     // built on the first fast step
+    std::unique_ptr<labsphere::LabSphereSteps> labsphere_;  // only for data sets with such objects
+    bool rebind_ = false;   // groups resized, data set switched or reset
+    bool reprime_ = false;  // forces must be evaluated again (switch, reset)
     std::uint64_t steps_ = 0;
     double time_ = 0;
 };

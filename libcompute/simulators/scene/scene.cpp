@@ -18,10 +18,12 @@
 
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
+#include "libcompute/simulators/labsphere/labsphere_scene.hpp"
 #include "libcompute/simulators/output/frame_writer.hpp"
 #include "libcompute/simulators/scene/contact_estimates.hpp"
 #include "libcompute/simulators/scene/generators.hpp"
 #include "libcompute/simulators/scene/json_reader.hpp"
+#include "libcompute/simulators/sph/sph_scene.hpp"
 
 namespace viper::scene {
 
@@ -673,8 +675,9 @@ void Builder::check_time_step(DataSet& data_set, const SetState& state) {
 // ---- data sets and the scene ----
 
 DataSet Builder::build_data_set(const JsonNode& node, SetState& state) {
-    node.check_keys({"name", "base", "parameters", "domain", "planes", "materials", "groups"},
-                    "a data set");
+    node.check_keys(
+        {"name", "base", "parameters", "domain", "planes", "materials", "groups", "labsphere"},
+        "a data set");
     const JsonNode name_node = node.at("name");
     state.name = name_node.string();
     state.path = node.path();
@@ -742,6 +745,12 @@ DataSet Builder::build_data_set(const JsonNode& node, SetState& state) {
             read_group(group, data_set, state);
         }
     }
+    if (const auto labsphere = node.find("labsphere")) {  // docs/labsphere.md
+        labsphere::read_labsphere_section(*labsphere, data_set,
+                                          [&](const JsonNode& owner, std::string_view key) {
+                                              return material_or_default(owner, key, state);
+                                          });
+    }
     check_time_step(data_set, state);
     return std::move(*built);
 }
@@ -787,7 +796,11 @@ void Builder::read_run(const JsonNode& node) {
     }
     if (const auto program = node.find("program")) {
         run.program = program->string();
-        if (*run.program != "thesis" && *run.program != "fused" && *run.program != "fast") {
+        if (scene_.simulator == "sph") {
+            if (*run.program != "readable" && *run.program != "fast") {
+                program->fail("unknown SPH program '" + *run.program + "' (readable, fast)");
+            }
+        } else if (*run.program != "thesis" && *run.program != "fused" && *run.program != "fast") {
             program->fail("unknown program '" + *run.program + "' (thesis, fused, fast)");
         }
     }
@@ -823,7 +836,9 @@ void Builder::build(const JsonNode& root) {
         root.fail("a scene is a JSON object {\"version\": 1, \"datasets\": [...]}, got " +
                   root.describe());
     }
-    root.check_keys({"version", "name", "description", "active", "datasets", "run"}, "a scene");
+    root.check_keys(
+        {"version", "simulator", "name", "description", "active", "datasets", "sph", "run"},
+        "a scene");
     const JsonNode version = root.at("version");
     const std::uint64_t v = version.count();
     if (v > static_cast<std::uint64_t>(kSceneFormatVersion)) {
@@ -839,6 +854,26 @@ void Builder::build(const JsonNode& root) {
         scene_.name = "scene";
     }
     scene_.description = root.string("description", "");
+    if (const auto simulator = root.find("simulator")) {
+        scene_.simulator = simulator->string();
+        if (scene_.simulator != "dem" && scene_.simulator != "sph") {
+            simulator->fail("unknown simulator '" + scene_.simulator + "' (dem, sph)");
+        }
+    }
+    if (scene_.simulator == "sph") {  // one fluid data set from a generator (docs/sph.md)
+        if (root.has("datasets") || root.has("active")) {
+            root.fail("an SPH scene has an 'sph' section instead of 'datasets' and 'active'");
+        }
+        scene_.data_sets.add(sph::read_sph_section(root.at("sph")));
+        if (const auto run = root.find("run")) {
+            read_run(*run);
+        }
+        scene_.data_sets.active().capture_initial();
+        return;
+    }
+    if (root.has("sph")) {
+        root.fail("an 'sph' section needs \"simulator\": \"sph\"");
+    }
     const JsonNode datasets = root.at("datasets");
     if (datasets.size() == 0) {
         datasets.fail("needs at least one data set");

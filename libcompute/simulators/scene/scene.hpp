@@ -67,16 +67,17 @@ struct BroadphaseChoice {
 struct RunSettings {
     std::optional<std::uint64_t> steps;
     BroadphaseChoice broadphase;
-    std::optional<std::string> program;  // "thesis", "fused", "fast" (DemSimulator programs)
+    std::optional<std::string> program;  // DEM: "thesis", "fused", "fast"; SPH: "readable", "fast"
     std::optional<OutputSettings> output;
     std::optional<CheckpointSettings> checkpoint;
 };
 
 struct Scene {
-    std::string name;         // "name", else the file's stem
-    std::string description;  // "description" or empty
-    std::string source;       // the file (or source name) it was read from
-    DataSets data_sets;       // in file order; the "active" one (default: the first) is active
+    std::string simulator = "dem";  // "simulator": "dem" (DEM data sets) or "sph" (docs/sph.md)
+    std::string name;               // "name", else the file's stem
+    std::string description;        // "description" or empty
+    std::string source;             // the file (or source name) it was read from
+    DataSets data_sets;  // in file order; the "active" one (default: the first) is active
     // Per data set name: material names in index order (index = the spheres' "material").
     std::map<std::string, std::vector<std::string>, std::less<>> material_names;
     std::vector<GeneratorReport> reports;  // one per group entry, in file order

@@ -6,8 +6,10 @@
 #include <fstream>
 
 #include "golden/golden_cases.hpp"
+#include "golden/sph_golden_cases.hpp"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_reference.hpp"
+#include "libcompute/simulators/labsphere/labsphere_reference.hpp"
 
 namespace viper::golden {
 namespace {
@@ -28,20 +30,29 @@ int generate(const std::filesystem::path& directory) {
     for (const auto& c : cases()) {
         const DataSet data_set = c.build();
         auto system = dem::load_reference<double>(data_set);
-        dem::prime(system);
+        // Without LabSphere objects these are dem::prime and dem::step (docs/labsphere.md).
+        auto objects = labsphere::load_labsphere<double>(data_set);
+        labsphere::prime(system, objects);
         Trajectory trajectory{c.name, system.size(), {}};
         trajectory.frames.push_back(frame_of(system, 0));
         for (int step = 1; step <= c.steps; ++step) {
-            dem::step(system);
+            labsphere::step(system, objects);
             if (step % c.every == 0)
                 trajectory.frames.push_back(frame_of(system, step));
         }
-        const auto text = format_trajectory(trajectory);
-        const auto file = c.name + ".golden";
-        std::ofstream(directory / file, std::ios::binary) << text;
-        checksums << checksum(text) << "  " << file << "\n";
-        std::printf("%s: %zu spheres, %zu frames, %zu bytes\n", file.c_str(), system.size(),
-                    trajectory.frames.size(), text.size());
+        write_golden(directory, trajectory, checksums);
+    }
+    for (const auto& c : sph_cases()) {  // SPH: x, v and F/m per particle
+        auto reference = sph::SphReference<double>::from(c.build());
+        reference.evaluate_forces();
+        Trajectory trajectory{c.name, reference.size(), {}};
+        trajectory.frames.push_back(sph_frame_of(reference, 0));
+        for (int step = 1; step <= c.steps; ++step) {
+            reference.step();
+            if (step % c.every == 0)
+                trajectory.frames.push_back(sph_frame_of(reference, step));
+        }
+        write_golden(directory, trajectory, checksums);
     }
     return 0;
 }

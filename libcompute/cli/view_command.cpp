@@ -1,0 +1,167 @@
+// `viper view`: a DEM or SPH scene (a JSON file, or the embedded default) simulated in its own
+// thread and shown live in an OpenGL window (thesis §4.1); headless with --frames/--screenshot
+// under Xvfb (docs/viewer.md).
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "libcompute/cli/commands.hpp"
+#include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/dem/dem_simulator.hpp"
+#include "libcompute/simulators/scene/scene.hpp"
+#include "libcompute/simulators/sph/sph_simulator.hpp"
+#include "viewer/input.hpp"
+#include "viewer/viewer.hpp"
+#include "viewer/window.hpp"
+
+namespace viper::cli {
+
+namespace {
+
+struct ViewOptions {
+    std::string scene;  // empty: the embedded default scene
+    std::uint64_t frames = 0;
+    std::string screenshot;
+    std::string size = "1280x720";
+    std::string effects = "shadows,environment,texture,planes,overlay,halo";
+    std::string stereo = "off";
+    std::string device;
+    std::string colour;  // attribute to colour by
+    std::optional<float> colour_min, colour_max;
+    std::optional<std::string> program;
+    std::optional<std::string> broadphase;
+    bool paused = false;
+};
+
+std::pair<int, int> parse_size(const std::string& text) {
+    int width = 0, height = 0;
+    char separator = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d", &width, &separator, &height) != 3 ||
+        (separator != 'x' && separator != 'X') || width <= 0 || height <= 0)
+        throw Error("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1280x720");
+    return {width, height};
+}
+
+void view(const ViewOptions& options) {
+    const auto [width, height] = parse_size(options.size);
+    const bool headless = options.frames > 0;
+
+    viewer::ViewerOptions viewer_options;
+    viewer_options.settings.effects = viewer::parse_effects(options.effects);
+    viewer_options.settings.stereo = viewer::parse_stereo_mode(options.stereo);
+    viewer_options.settings.colouring = {options.colour, options.colour_min.value_or(0.f),
+                                         options.colour_max.value_or(1.f)};
+    viewer_options.frames = options.frames;
+    viewer_options.screenshot = options.screenshot;
+    viewer_options.start_simulation = !options.paused;
+    viewer_options.present = !headless;
+    viewer_options.width = headless ? width : 0;
+    viewer_options.height = headless ? height : 0;
+
+    scene::Scene loaded =
+        options.scene.empty() ? scene::load_default_scene() : scene::load_scene(options.scene);
+    std::cerr << scene::summary(loaded);
+    for (const auto& warning : loaded.warnings)
+        std::cerr << "warning: " << warning << "\n";
+
+    // The window first: without a display there is no point in building the simulation.
+    viewer::Window window({.width = width,
+                           .height = height,
+                           .title = "viper — " + loaded.name,
+                           .visible = !headless});
+    std::cerr << "OpenGL: " << window.renderer_name() << "\n";
+
+    ComputeContext context({.device = options.device, .profiling = false});
+    std::cerr << "device: " << context.device().name << "\n";
+    // The scene's simulator (docs/scene-format.md): DEM, or SPH whose particles are drawn as
+    // spheres of radius h/2, coloured by any attribute (--colour density, pressure, velocity).
+    std::unique_ptr<Simulator> simulation;
+    std::function<std::uint64_t()> steps;
+    const std::string fallback =
+        loaded.simulator == "sph" ? "hash_grid" : dem::DemOptions{}.broadphase;
+    const auto method =
+        options.broadphase.value_or(loaded.run.broadphase.method.value_or(fallback));
+    const auto rebuild =
+        with_overrides(default_rebuild_policy(method), loaded.run.broadphase.rebuild);
+    const auto program = options.program.value_or(loaded.run.program.value_or("fast"));
+    if (loaded.simulator == "sph") {
+        sph::SphOptions sph_options;
+        sph_options.broadphase = method;
+        sph_options.rebuild = rebuild;
+        sph_options.program = program;
+        auto sph =
+            std::make_unique<sph::SphSimulator>(context, std::move(loaded.data_sets), sph_options);
+        steps = [s = sph.get()] { return s->steps(); };
+        simulation = std::move(sph);
+    } else {
+        dem::DemOptions dem_options;
+        dem_options.broadphase = method;
+        dem_options.rebuild = rebuild;
+        dem_options.program = program;
+        auto dem =
+            std::make_unique<dem::DemSimulator>(context, std::move(loaded.data_sets), dem_options);
+        steps = [d = dem.get()] { return d->steps(); };
+        simulation = std::move(dem);
+    }
+    Simulator& simulator = *simulation;
+    simulator.start_thread();
+
+    std::unique_ptr<viewer::Input> input;
+    if (headless)
+        input = std::make_unique<viewer::DummyInput>();
+    else
+        input = std::make_unique<viewer::GlfwInput>(window);
+    try {
+        viewer::Viewer live(window, simulator, *input, viewer_options);
+        live.run();
+        const auto& stats = live.stats();
+        std::cerr << "viewer: " << stats.frames << " frames, " << stats.uploads << " uploads\n";
+    } catch (...) {
+        try {
+            simulator.stop();
+        } catch (const Error& error) {
+            std::cerr << "simulator: " << error.what() << "\n";
+        }
+        throw;
+    }
+    simulator.stop();
+    std::printf("view: %llu steps simulated%s%s\n", static_cast<unsigned long long>(steps()),
+                options.screenshot.empty() ? "" : ", screenshot ", options.screenshot.c_str());
+}
+
+}  // namespace
+
+void add_view_command(CLI::App& app) {
+    auto options = std::make_shared<ViewOptions>();
+    auto* command = app.add_subcommand(
+        "view", "Simulate a DEM or SPH scene and show it live (default: the embedded scene)");
+    command->add_option("scene", options->scene, "Scene file (JSON, docs/scene-format.md)")
+        ->check(CLI::ExistingFile);
+    command->add_option("--frames", options->frames,
+                        "Headless: render this many frames offscreen, then exit");
+    command->add_option("--screenshot", options->screenshot, "PNG of the last frame");
+    command->add_option("--size", options->size, "Image size WIDTHxHEIGHT (default 1280x720)");
+    command->add_option("--effects", options->effects,
+                        "all, none, or a list of shadows,environment,texture,planes,overlay,"
+                        "ssao,halo (default: all but ssao)");
+    command->add_option("--stereo", options->stereo,
+                        "Stereo: off, side-by-side, top-bottom, anaglyph");
+    command->add_option("-d,--device", options->device, "OpenCL device for the simulation");
+    command->add_option("--colour", options->colour,
+                        "Colour by this attribute (magnitude for vectors), e.g. velocity");
+    command->add_option("--colour-min", options->colour_min, "Value shown blue (default 0)");
+    command->add_option("--colour-max", options->colour_max, "Value shown red (default 1)");
+    command
+        ->add_option("--program", options->program,
+                     "Step program: DEM fast, thesis, fused; SPH fast, readable")
+        ->check(CLI::IsMember({"thesis", "fused", "fast", "readable"}));
+    command->add_option("--broadphase", options->broadphase,
+                        "Neighbour search method: " + broadphase_name_list());
+    command->add_flag("--paused", options->paused, "Start with the simulation paused");
+    command->callback([options] { view(*options); });
+}
+
+}  // namespace viper::cli

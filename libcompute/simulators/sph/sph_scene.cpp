@@ -1,0 +1,147 @@
+#include "libcompute/simulators/sph/sph_scene.hpp"
+
+#include <string>
+#include <vector>
+
+#include "libcompute/simulators/sph/sph_data.hpp"
+#include "libcompute/simulators/sph/sph_scenes.hpp"
+
+namespace viper::sph {
+
+namespace {
+
+using scene::JsonNode;
+
+double positive(const JsonNode& node, std::string_view key, double fallback) {
+    const auto found = node.find(key);
+    if (!found)
+        return fallback;
+    const double value = found->number();
+    if (!(value > 0))
+        found->fail("must be > 0 (got " + found->describe() + ")");
+    return value;
+}
+
+EquationOfState read_eos(const JsonNode& node, EquationOfState fallback) {
+    const auto found = node.find("equation_of_state");
+    if (!found)
+        return fallback;
+    const std::string name = found->string();
+    if (name == "tait")
+        return EquationOfState::Tait;
+    if (name == "ideal_gas")
+        return EquationOfState::IdealGas;
+    found->fail("unknown equation of state '" + name + "' (tait, ideal_gas)");
+}
+
+// Parameters a scene may override, by data-model name (docs/sph.md): floats, then flags.
+const std::vector<std::string> kFloatParameters = {"dt",
+                                                   "particle_mass",
+                                                   "smoothing_length",
+                                                   "rest_density",
+                                                   "gas_constant",
+                                                   "tait_stiffness",
+                                                   "tait_exponent",
+                                                   "viscosity",
+                                                   "surface_tension",
+                                                   "surface_threshold",
+                                                   "wall_distance",
+                                                   "wall_stiffness",
+                                                   "wall_damping",
+                                                   "pressure_gradient_scale"};
+
+void override_parameters(const JsonNode& node, DataSet& set) {
+    std::vector<std::string> valid = kFloatParameters;
+    valid.insert(valid.end(), {"gravity", "clamp_negative_pressure"});
+    node.check_keys(valid, "sph.parameters");
+    auto& parameters = set.parameters();
+    for (const auto& name : kFloatParameters) {
+        if (const auto field = node.find(name)) {
+            const float value = field->float_value();
+            if (!(value >= 0))
+                field->fail("must be >= 0 (got " + field->describe() + ")");
+            parameters.set(name, Value{value});
+        }
+    }
+    if (const auto gravity = node.find("gravity")) {
+        const auto g = gravity->vec3();
+        parameters.set("gravity", Value{Float3{float(g[0]), float(g[1]), float(g[2])}});
+    }
+    if (const auto clamp = node.find("clamp_negative_pressure"))
+        parameters.set("clamp_negative_pressure", Value{std::uint32_t{clamp->boolean() ? 1u : 0u}});
+    // Recheck the whole set (a parameter may now contradict another, e.g. h vs the tank).
+    try {
+        DataSet check("check");
+        make_sph_data_set(check, fluid_parameters(set));
+    } catch (const Error& error) {
+        node.fail(error.what());
+    }
+}
+
+}  // namespace
+
+DataSet read_sph_section(const JsonNode& node) {
+    const auto generator_node = node.at("generator");
+    const std::string generator = generator_node.string();
+    DataSet set(node.string("name", generator));
+    const auto build = [&](auto&& run) {
+        try {
+            run();
+        } catch (const scene::InputError&) {
+            throw;
+        } catch (const Error& error) {
+            node.fail(error.what());
+        }
+    };
+    if (generator == "dam_break") {
+        node.check_keys({"generator", "name", "parameters", "column_width", "height_ratio", "depth",
+                         "tank_length", "tank_height", "spacing", "speed_of_sound",
+                         "artificial_viscosity", "equation_of_state"},
+                        "sph (dam_break)");
+        DamBreakSpec spec;
+        spec.column_width = positive(node, "column_width", spec.column_width);
+        spec.height_ratio = positive(node, "height_ratio", spec.height_ratio);
+        spec.depth = positive(node, "depth", spec.depth);
+        spec.tank_length = positive(node, "tank_length", spec.tank_length);
+        spec.tank_height = positive(node, "tank_height", spec.tank_height);
+        spec.spacing = positive(node, "spacing", spec.spacing);
+        spec.speed_of_sound = node.number("speed_of_sound", spec.speed_of_sound);
+        spec.artificial_viscosity = node.number("artificial_viscosity", spec.artificial_viscosity);
+        spec.equation_of_state = read_eos(node, spec.equation_of_state);
+        build([&] { build_dam_break(set, spec); });
+    } else if (generator == "hydrostatic_column") {
+        node.check_keys({"generator", "name", "parameters", "width", "height", "spacing",
+                         "speed_of_sound", "equation_of_state"},
+                        "sph (hydrostatic_column)");
+        HydrostaticSpec spec;
+        spec.width = positive(node, "width", spec.width);
+        spec.height = positive(node, "height", spec.height);
+        spec.spacing = positive(node, "spacing", spec.spacing);
+        spec.speed_of_sound = node.number("speed_of_sound", spec.speed_of_sound);
+        spec.equation_of_state = read_eos(node, spec.equation_of_state);
+        build([&] { build_hydrostatic_column(set, spec); });
+    } else if (generator == "drop_into_tank") {
+        node.check_keys(
+            {"generator", "name", "parameters", "tank_width", "tank_height", "pool_depth",
+             "drop_size", "drop_height", "spacing", "speed_of_sound", "equation_of_state"},
+            "sph (drop_into_tank)");
+        DropSpec spec;
+        spec.tank_width = positive(node, "tank_width", spec.tank_width);
+        spec.tank_height = positive(node, "tank_height", spec.tank_height);
+        spec.pool_depth = positive(node, "pool_depth", spec.pool_depth);
+        spec.drop_size = positive(node, "drop_size", spec.drop_size);
+        spec.drop_height = positive(node, "drop_height", spec.drop_height);
+        spec.spacing = positive(node, "spacing", spec.spacing);
+        spec.speed_of_sound = node.number("speed_of_sound", spec.speed_of_sound);
+        spec.equation_of_state = read_eos(node, spec.equation_of_state);
+        build([&] { build_drop_into_tank(set, spec); });
+    } else {
+        generator_node.fail("unknown SPH generator '" + generator +
+                            "' (dam_break, hydrostatic_column, drop_into_tank)");
+    }
+    if (const auto parameters = node.find("parameters"))
+        override_parameters(*parameters, set);
+    return set;
+}
+
+}  // namespace viper::sph

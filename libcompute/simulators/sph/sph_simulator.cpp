@@ -1,0 +1,326 @@
+#include "libcompute/simulators/sph/sph_simulator.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include "libcompute/runtime/data/device_sync.hpp"
+#include "libcompute/runtime/error.hpp"
+#include "libcompute/runtime/opencl/buffer_manager.hpp"
+#include "libcompute/runtime/opencl/kernel_manager.hpp"
+
+namespace viper::sph {
+
+namespace {
+
+constexpr const char* kAdvancePositions = "advance positions";
+constexpr const char* kUpdateNeighbours = "update neighbour lists";
+constexpr const char* kDensity = "density and pressure";
+constexpr const char* kForces = "forces";
+constexpr const char* kAdvanceVelocities = "advance velocities";
+constexpr const char* kCheck = "check";
+constexpr const char* kFastStep = "fast step";  // a whole step, sph_fast_step.hpp
+
+constexpr vp_uint kNoFailure = 0xffffffffu;
+
+std::uint32_t checked_count(std::size_t count, const std::string& what) {
+    if (count > std::numeric_limits<std::uint32_t>::max() / 4)
+        throw Error(what + ": too many particles (" + std::to_string(count) + ")");
+    return static_cast<std::uint32_t>(count);
+}
+
+}  // namespace
+
+struct SphSimulator::Bound {
+    std::uint32_t particles = 0;
+    TranslationBuffers translation;
+    BufferId velocity, density, pressure, radius;
+    ParticleBuffers search;
+    BroadphaseSettings settings;
+    vp_sph_params parameters{};
+};
+
+SphSimulator::SphSimulator(ComputeContext& context, DataSets data_sets, SphOptions options)
+    : Simulator("sph"),
+      context_(context),
+      options_(std::move(options)),
+      integrator_(context),
+      broadphase_(make_broadphase(options_.broadphase, context)),
+      rebuild_(context, options_.rebuild.value_or(default_rebuild_policy(options_.broadphase))) {
+    if (options_.check_interval == 0)
+        throw Error("SphOptions::check_interval must be >= 1");
+    this->data_sets() = std::move(data_sets);
+    auto& kernels = context.kernels();
+    const auto program = kernels.build_program("sph/sph.cl");
+    density_kernel_ = kernels.create_kernel(program, "sph_density");
+    forces_kernel_ = kernels.create_kernel(program, "sph_forces");
+    check_kernel_ = kernels.create_kernel(program, "sph_check");
+    auto& buffers = context.buffers();
+    parameters_ = buffers.create("sph parameters", sizeof(vp_sph_params));
+    check_status_ = buffers.create("sph check status", 4 * sizeof(vp_uint));
+
+    auto& sequence = control_sequence();
+    sequence.register_step(kAdvancePositions, [this] { advance_positions(); });
+    sequence.register_step(kUpdateNeighbours, [this] { update_neighbour_lists(); });
+    sequence.register_step(kDensity, [this] { density_and_pressure(); });
+    sequence.register_step(kForces, [this] { forces(); });
+    sequence.register_step(kAdvanceVelocities, [this] {
+        advance_velocities();
+        ++steps_;
+        time_ += static_cast<double>(bound_->parameters.dt);
+    });
+    sequence.register_step(kCheck, [this] { check(); });
+    sequence.register_step(kFastStep, [this] { fast_step(); });
+    sequence.program(program_named(options_.program));
+
+    bind();
+    if (options_.prime_forces)
+        evaluate_forces();
+    context_.finish();
+}
+
+SphSimulator::~SphSimulator() {
+    shutdown();
+    auto& buffers = context_.buffers();
+    release_device_buffers(data_sets(), buffers, BufferRole::Simulation);
+    buffers.destroy(parameters_);
+    buffers.destroy(check_status_);
+}
+
+std::vector<std::string> SphSimulator::readable_program() {
+    return {kAdvancePositions, kUpdateNeighbours, kDensity, kForces, kAdvanceVelocities, kCheck};
+}
+
+std::vector<std::string> SphSimulator::fast_program() {
+    return {kFastStep, kCheck};
+}
+
+std::vector<std::string> SphSimulator::program_named(const std::string& name) {
+    if (name == "readable")
+        return readable_program();
+    if (name == "fast")
+        return fast_program();
+    throw Error("unknown SPH program '" + name + "' (readable, fast)");
+}
+
+void SphSimulator::set_clock(std::uint64_t steps, double time) {
+    steps_ = steps;
+    time_ = time;
+}
+
+std::uint32_t SphSimulator::particle_count() const {
+    return bound_ ? bound_->particles : 0;
+}
+
+void SphSimulator::bind() {
+    auto& buffers = context_.buffers();
+    allocate_device_buffers(data_sets(), buffers, BufferRole::Simulation);
+    auto& set = data_sets().active();
+    push_dirty(set, buffers, BufferRole::Simulation);
+    auto& fluid = set.group(options_.fluid);
+    if (fluid.type() != ObjectType::SphParticle)
+        throw Error("data set '" + set.name() + "': group '" + options_.fluid + "' is a " +
+                    std::string(to_string(fluid.type())) + " group, not sph_particle");
+    auto id = [&fluid](const char* attribute) {
+        return fluid.attribute(attribute).simulation_buffer();
+    };
+    auto b = std::make_unique<Bound>();
+    b->particles = checked_count(fluid.size(), "group '" + options_.fluid + "'");
+    b->translation = {id("position"), id("position_low"), id("velocity"), id("force"), id("mass")};
+    b->velocity = id("velocity");
+    b->density = id("density");
+    b->pressure = id("pressure");
+    b->radius = id("radius");
+    b->search = {b->translation.position, b->translation.position_low, b->radius, b->particles};
+    const auto fluid_parameters_now = fluid_parameters(set);
+    const float h = static_cast<float>(fluid_parameters_now.smoothing_length);
+    // The broad phase finds |x_i − x_j| < R_i + R_j + skin: R = h/2 for every particle.
+    const auto& radius = fluid.attribute("radius");
+    for (std::size_t i = 0; i < fluid.size(); ++i)
+        if (radius.at<float>(i) != 0.5f * h)
+            throw Error(
+                "group '" + options_.fluid + "': particle " + std::to_string(i) + " has radius " +
+                std::to_string(radius.at<float>(i)) +
+                "; SPH particles need radius = smoothing_length/2 = " + std::to_string(0.5f * h));
+    b->settings.max_radius = 0.5f * h;
+    b->settings.skin = rebuild_.policy().offset_fraction * b->settings.max_radius;
+    const auto& lo = fluid_parameters_now.domain_min;
+    const auto& hi = fluid_parameters_now.domain_max;
+    b->settings.bounds_min = Float3{float(lo[0]), float(lo[1]), float(lo[2])};
+    b->settings.bounds_max = Float3{float(hi[0]), float(hi[1]), float(hi[2])};
+    bound_ = std::move(b);
+    rebuild_.invalidate();
+    upload_parameters();
+}
+
+void SphSimulator::upload_parameters() {
+    auto& b = *bound_;
+    b.parameters = device_parameters(fluid_parameters(data_sets().active()), b.particles);
+    context_.buffers().write(parameters_, 0, &b.parameters, sizeof(b.parameters));
+}
+
+void SphSimulator::copy_to_host() {
+    leave_fast_step();
+    context_.finish();
+    pull_all(data_sets().active(), context_.buffers(), BufferRole::Simulation);
+}
+
+void SphSimulator::upload_changes() {
+    rebuild_.invalidate();  // commands may have moved particles
+    // A new smoothing length: the broad phase searches with R = h/2, so every radius follows.
+    auto& set = data_sets().active();
+    const float half_h = 0.5f * set.parameters().as<float>("smoothing_length");
+    if (half_h != bound_->settings.max_radius) {
+        auto& radius = set.group(options_.fluid).attribute("radius");
+        for (std::size_t i = 0; i < radius.size(); ++i)
+            radius.set(i, half_h);
+        rebind_ = reprime_ = true;
+    }
+    if (rebind_) {
+        bind();
+        rebind_ = false;
+    } else {
+        push_dirty(data_sets().active(), context_.buffers(), BufferRole::Simulation);
+        upload_parameters();
+    }
+    if (reprime_) {
+        evaluate_forces();
+        reprime_ = false;
+    }
+    fast_current_ = false;  // the data model holds the state now: the fast step enters again
+}
+
+// ---- hooks -----------------------------------------------------------------------------------
+
+void SphSimulator::finish_device_work() {
+    context_.finish();
+}
+void SphSimulator::before_commands() {
+    copy_to_host();
+}
+void SphSimulator::after_commands() {
+    upload_changes();
+}
+void SphSimulator::on_objects_changed(ObjectGroup&) {
+    rebind_ = reprime_ = true;
+}
+void SphSimulator::on_data_set_switched() {
+    rebind_ = reprime_ = true;
+}
+void SphSimulator::on_reset() {
+    rebind_ = reprime_ = true;
+}
+
+// ---- the control sequence --------------------------------------------------------------------
+
+void SphSimulator::evaluate_forces() {
+    update_neighbour_lists();
+    density_and_pressure();
+    forces();
+}
+
+void SphSimulator::advance_positions() {
+    leave_fast_step();  // a switch from the fast program: its state moves to the data model
+    fast_current_ = false;
+    integrator_.advance_positions(bound_->translation, bound_->particles, bound_->parameters.dt);
+}
+
+void SphSimulator::update_neighbour_lists() {
+    const auto& b = *bound_;
+    if (!rebuild_.due(b.search, b.settings.skin, b.parameters.dt))
+        return;
+    broadphase_->build(b.search, b.settings);
+    rebuild_.built(b.search);
+    ++neighbour_builds_;
+}
+
+void SphSimulator::density_and_pressure() {
+    const auto& b = *bound_;
+    if (b.particles == 0)
+        return;
+    const auto& lists = broadphase_->lists();
+    auto& kernels = context_.kernels();
+    kernels.set_args(density_kernel_, b.translation.position, b.translation.position_low, b.density,
+                     b.pressure, lists.counts, lists.neighbours, lists.capacity, parameters_);
+    kernels.enqueue_elements(density_kernel_, b.particles, VP_PARTICLE_LOCAL_SIZE);
+}
+
+void SphSimulator::forces() {
+    const auto& b = *bound_;
+    if (b.particles == 0)
+        return;
+    const auto& lists = broadphase_->lists();
+    auto& kernels = context_.kernels();
+    kernels.set_args(forces_kernel_, b.translation.position, b.translation.position_low, b.velocity,
+                     b.density, b.pressure, b.translation.force, lists.counts, lists.neighbours,
+                     lists.capacity, parameters_);
+    kernels.enqueue_elements(forces_kernel_, b.particles, VP_PARTICLE_LOCAL_SIZE);
+}
+
+void SphSimulator::advance_velocities() {
+    integrator_.advance_velocities(bound_->translation, bound_->particles, bound_->parameters.dt);
+}
+
+void SphSimulator::check() {
+    const auto& b = *bound_;
+    if (b.particles == 0 || steps_ % options_.check_interval != 0)
+        return;
+    leave_fast_step();
+    auto& buffers = context_.buffers();
+    auto& kernels = context_.kernels();
+    const vp_uint initial[4] = {kNoFailure, 0, 0, 0};
+    buffers.write(check_status_, 0, initial, sizeof(initial));
+    kernels.set_args(check_kernel_, b.translation.position, b.velocity, b.translation.force,
+                     check_status_, parameters_);
+    kernels.enqueue_elements(check_kernel_, b.particles, VP_PARTICLE_LOCAL_SIZE);
+    vp_uint status[4];
+    buffers.read(check_status_, 0, status, sizeof(status));
+    if (status[0] != kNoFailure) {
+        throw Error("SPH: particle " + std::to_string(status[0]) + " of group '" + options_.fluid +
+                    "' has a non-finite position, velocity or force after step " +
+                    std::to_string(steps_) + " (t = " + std::to_string(time_) +
+                    " s); the time step " + std::to_string(b.parameters.dt) +
+                    " s may be too large for the fluid's stiffness (docs/sph.md, time step)");
+    }
+    auto& d = diagnostics_;
+    d.particles_outside = status[1];
+    d.max_speed = std::bit_cast<float>(status[2]);
+    d.max_acceleration = std::bit_cast<float>(status[3]);
+    d.peak_speed = std::max(d.peak_speed, d.max_speed);
+    d.last_limits =
+        time_step_limits(fluid_parameters(data_sets().active()), d.max_speed, d.max_acceleration);
+    ++d.checks;
+    // dt is stored as float: a dt set to a limit exceeds it by up to half an ulp.
+    if (double(b.parameters.dt) > d.last_limits.smallest() * (1 + 1e-6))
+        ++d.checks_over_limit;
+}
+
+// ---- the fast program (sph_fast_step.hpp) ---------------------------------------------------
+
+void SphSimulator::fast_step() {
+    const auto& b = *bound_;
+    if (b.particles > 0) {
+        if (!fast_)
+            fast_ = std::make_unique<SphFastStep>(context_);
+        if (!fast_current_) {
+            // The data model's state, its forces included (primed or left by the readable steps).
+            fast_->enter({b.translation.position, b.translation.position_low, b.velocity,
+                          b.translation.force, b.density, b.pressure, b.particles},
+                         b.parameters);
+            fast_current_ = true;
+        }
+        fast_->step(b.parameters);
+    }
+    ++steps_;
+    time_ += static_cast<double>(b.parameters.dt);
+}
+
+// Writes the fast state to the data model's buffers; the fast state stays valid, so the fast
+// program goes on without entering again unless the data model's state is changed.
+void SphSimulator::leave_fast_step() {
+    if (fast_ && fast_current_)
+        fast_->leave();
+}
+
+}  // namespace viper::sph

@@ -1,0 +1,130 @@
+// sph_simulator.hpp — the OpenCL SPH fluid simulator (thesis §7.2; docs/sph.md).
+//
+// Built the way §7.2 describes: a new object type (sph_particle, sph_data.hpp), a new simulator
+// that reuses the DEM simulator's parts — the broad phase, the velocity-Verlet integrator, the
+// data model and its device sync, the command queue — and new kernels (kernels/sph/sph.cl).
+// Its control sequence ("readable" program):
+//
+//   "advance positions"      v += dt/2 F/m; x += dt v          (integrators/, compensated x)
+//   "update neighbour lists" the broad phase with R = h/2 (+ skin), canonical ascending lists
+//   "density and pressure"   ρ_i = Σ m W_poly6, p = EOS(ρ)
+//   "forces"                 pressure, viscosity, surface tension, gravity, walls
+//   "advance velocities"     v += dt/2 F/m
+//   "check"                  NaN/Inf (fatal, naming the particle), particles outside the tank,
+//                            peak |v| and |a| against the time-step limits (time_step_limits)
+//
+// The "fast" program is {"fast step", "check"}: the whole step as two vectorised kernels over
+// cell-sorted structure-of-arrays state (sph_fast_step.hpp, docs/sph.md "The fast program"),
+// the same physics summed in cell order (agrees with the readable program to float rounding),
+// 5–6× its throughput. Programs may be switched between runs; the state moves along.
+//
+// Forces are evaluated once before the first step. Steering works as in DEM: commands act on
+// the host attributes, the simulator copies the device state to the host before a batch of
+// commands and uploads what they changed after it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "broadphase/broadphase.hpp"
+#include "broadphase/rebuild_policy.hpp"
+#include "integrators/velocity_verlet.hpp"
+#include "libcompute/runtime/opencl/context.hpp"
+#include "libcompute/runtime/simulator/simulator.hpp"
+#include "libcompute/simulators/sph/sph_data.hpp"
+#include "libcompute/simulators/sph/sph_fast_step.hpp"
+
+namespace viper::sph {
+
+struct SphOptions {
+    std::string broadphase = "hash_grid";
+    std::string fluid = kFluid;  // the particle group simulated
+    // Neighbour-list rebuilds; unset: the method's default_rebuild_policy.
+    std::optional<RebuildPolicy> rebuild;
+    bool prime_forces = true;          // evaluate ρ, p and F at the initial state
+    std::string program = "readable";  // program_named()
+    // The check step reads its status back every this many steps (1: every step).
+    std::uint32_t check_interval = 10;
+};
+
+// What the check step measured so far.
+struct SphDiagnostics {
+    double max_speed = 0;                 // largest |v| at the last check
+    double max_acceleration = 0;          // largest |F|/m at the last check
+    double peak_speed = 0;                // largest |v| over the run
+    std::uint32_t particles_outside = 0;  // outside [domain_min, domain_max] at the last check
+    std::uint64_t checks = 0;
+    std::uint64_t checks_over_limit = 0;  // checks at which dt exceeded time_step_limits
+    TimeStepLimits last_limits;           // at the last check
+};
+
+class SphSimulator final : public Simulator {
+  public:
+    SphSimulator(ComputeContext& context, DataSets data_sets, SphOptions options = {});
+    ~SphSimulator() override;
+
+    static std::vector<std::string> readable_program();
+    static std::vector<std::string> fast_program();
+    // "readable" or "fast"; anything else throws Error naming the known programs.
+    static std::vector<std::string> program_named(const std::string& name);
+
+    // Copies the active data set's device state into its host attributes.
+    void copy_to_host();
+
+    std::uint64_t steps() const { return steps_; }
+    double time() const { return time_; }
+    void set_clock(std::uint64_t steps, double time);
+    std::uint64_t neighbour_builds() const { return neighbour_builds_; }
+    const Broadphase& broadphase() const { return *broadphase_; }
+    const SphDiagnostics& diagnostics() const { return diagnostics_; }
+    // The fast program's driver once it has run (else null), for its statistics.
+    const SphFastStep* fast_step_driver() const { return fast_.get(); }
+    std::uint32_t particle_count() const;
+
+  protected:
+    void finish_device_work() override;
+    void before_commands() override;
+    void after_commands() override;
+    void on_objects_changed(ObjectGroup& group) override;
+    void on_data_set_switched() override;
+    void on_reset() override;
+
+  private:
+    struct Bound;
+    void bind();
+    void upload_parameters();
+    void upload_changes();
+    void evaluate_forces();
+
+    void advance_positions();
+    void update_neighbour_lists();
+    void density_and_pressure();
+    void forces();
+    void advance_velocities();
+    void check();
+    void fast_step();
+    void leave_fast_step();  // the data model gets the fast state; readable steps may run
+
+    ComputeContext& context_;
+    SphOptions options_;
+    VelocityVerlet integrator_;
+    std::unique_ptr<Broadphase> broadphase_;
+    RebuildSchedule rebuild_;
+    std::uint64_t neighbour_builds_ = 0;
+    KernelId density_kernel_, forces_kernel_, check_kernel_;
+    BufferId parameters_ = kNoBuffer;
+    BufferId check_status_ = kNoBuffer;
+    std::unique_ptr<Bound> bound_;
+    std::unique_ptr<SphFastStep> fast_;  // built on the first fast step
+    bool fast_current_ = false;          // fast_ holds the current state (the AoS may be stale)
+    SphDiagnostics diagnostics_;
+    bool rebind_ = false;
+    bool reprime_ = false;
+    std::uint64_t steps_ = 0;
+    double time_ = 0;
+};
+
+}  // namespace viper::sph
