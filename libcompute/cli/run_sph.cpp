@@ -66,9 +66,19 @@ void print_summary(const DataSet& set, const sph::SphSimulator& simulator, doubl
         static_cast<unsigned long long>(d.checks_over_limit),
         static_cast<unsigned long long>(d.checks));
     std::printf("  outside the tank     %u particles\n", d.particles_outside);
-    std::printf("  neighbour search     %s: %llu builds\n",
-                std::string(simulator.broadphase().name()).c_str(),
-                static_cast<unsigned long long>(simulator.neighbour_builds()));
+    if (const auto* fast = simulator.fast_step_driver()) {
+        const auto statistics = fast->statistics();
+        std::printf(
+            "  neighbour search     fast program: %llu cell sorts in %llu steps, %.1f "
+            "candidates and %.1f neighbours within h per particle\n",
+            static_cast<unsigned long long>(statistics.sorts),
+            static_cast<unsigned long long>(statistics.steps), statistics.mean_candidates,
+            statistics.mean_neighbours);
+    } else {
+        std::printf("  neighbour search     %s: %llu builds\n",
+                    std::string(simulator.broadphase().name()).c_str(),
+                    static_cast<unsigned long long>(simulator.neighbour_builds()));
+    }
     if (seconds > 0 && steps_run > 0)
         std::printf("  throughput           %.0f steps/s, %.3g particle-steps/s (%.2f s)\n",
                     double(steps_run) / seconds, double(steps_run) * double(fluid.size()) / seconds,
