@@ -81,7 +81,7 @@ void view(const ViewOptions& options) {
     std::unique_ptr<Simulator> simulation;
     std::function<std::uint64_t()> steps;
     const std::string fallback =
-        loaded.simulator == "sph" ? "hash_grid" : dem::DemOptions{}.broadphase;
+        loaded.simulator == "sph" ? sph::SphOptions{}.broadphase : dem::DemOptions{}.broadphase;
     const auto method =
         options.broadphase.value_or(loaded.run.broadphase.method.value_or(fallback));
     const auto rebuild =

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "broadphase/grid_cells.hpp"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/runtime/opencl/buffer_manager.hpp"
 #include "libcompute/runtime/opencl/kernel_manager.hpp"
@@ -20,15 +21,6 @@ constexpr std::size_t kBuiltArrays = 7;
 
 cl_float4 to_cl(const Float3& v) {
     return cl_float4{{v.x, v.y, v.z, 0.f}};
-}
-
-// Creates `id` with at least `bytes` bytes, or grows it (contents are rewritten by the caller).
-void ensure(BufferManager& buffers, BufferId& id, const char* name, std::size_t bytes) {
-    bytes = std::max<std::size_t>(bytes, 16);
-    if (id == kNoBuffer)
-        id = buffers.create(name, bytes);
-    else if (buffers.size(id) < bytes)
-        buffers.resize(id, bytes, false);
 }
 
 }  // namespace
@@ -65,19 +57,19 @@ void DemFastStep::reserve(const FastStepBinding& b) {
     groups_ = (b.spheres + width_ - 1) / width_;
     pitch_ = (groups_ + 2) * width_;  // margins of one width on both sides, see the kernel
     const std::size_t floats = std::size_t{pitch_} * sizeof(float);
-    ensure(buffers, state_[0], "dem fast state a", kStateArrays * floats);
-    ensure(buffers, state_[1], "dem fast state b", kStateArrays * floats);
-    ensure(buffers, orientations_, "dem fast orientations", kOrientationArrays * floats);
-    ensure(buffers, properties_, "dem fast properties", kPropertyArrays * floats);
-    ensure(buffers, material_, "dem fast material", floats);
-    ensure(buffers, result_, "dem fast result", kResultArrays * floats);
-    ensure(buffers, built_, "dem fast built positions", kBuiltArrays * floats);
-    ensure(buffers, group_walls_, "dem fast group walls",
-           std::size_t{groups_} * (b.walls + 1) * sizeof(vp_uint));
-    ensure(buffers, list_position_, "dem fast list position",
-           std::size_t{b.spheres} * sizeof(cl_float4));
-    ensure(buffers, list_position_low_, "dem fast list position low",
-           std::size_t{b.spheres} * sizeof(cl_float4));
+    ensure_buffer(buffers, state_[0], "dem fast", "state a", kStateArrays * floats);
+    ensure_buffer(buffers, state_[1], "dem fast", "state b", kStateArrays * floats);
+    ensure_buffer(buffers, orientations_, "dem fast", "orientations", kOrientationArrays * floats);
+    ensure_buffer(buffers, properties_, "dem fast", "properties", kPropertyArrays * floats);
+    ensure_buffer(buffers, material_, "dem fast", "material", floats);
+    ensure_buffer(buffers, result_, "dem fast", "result", kResultArrays * floats);
+    ensure_buffer(buffers, built_, "dem fast", "built positions", kBuiltArrays * floats);
+    ensure_buffer(buffers, group_walls_, "dem fast", "group walls",
+                  std::size_t{groups_} * (b.walls + 1) * sizeof(vp_uint));
+    ensure_buffer(buffers, list_position_, "dem fast", "list position",
+                  std::size_t{b.spheres} * sizeof(cl_float4));
+    ensure_buffer(buffers, list_position_low_, "dem fast", "list position low",
+                  std::size_t{b.spheres} * sizeof(cl_float4));
 }
 
 void DemFastStep::enter(const FastStepBinding& b, const vp_dem_params& params) {
@@ -116,8 +108,8 @@ void DemFastStep::prepare_lists(const FastStepBinding& b, Broadphase& broadphase
     // many distinct offsets as one lane has neighbours; others use the per-lane lists.
     const auto& lists = broadphase.lists();
     offset_capacity_ = 2 * lists.capacity;
-    ensure(context_.buffers(), group_offsets_, "dem fast group offsets",
-           std::size_t{groups_} * (1 + 2 * std::size_t{offset_capacity_}) * sizeof(vp_uint));
+    ensure_buffer(context_.buffers(), group_offsets_, "dem fast", "group offsets",
+                  std::size_t{groups_} * (1 + 2 * std::size_t{offset_capacity_}) * sizeof(vp_uint));
     kernels.set_args(offsets_, lists.counts, lists.neighbours, lists.capacity, group_offsets_,
                      offset_capacity_, b.spheres, pitch_);
     kernels.enqueue_elements(offsets_, groups_, VP_PARTICLE_LOCAL_SIZE);

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/sph/smoothing_kernels_reference.hpp"
 
 namespace viper::sph {
 
@@ -60,37 +60,37 @@ void validate(const FluidParameters& f) {
 
 }  // namespace
 
-double lattice_density_sum(double ratio) {
-    require_positive(ratio, "smoothing ratio");
-    // Σ_j s³ W_poly6(|x_j|) over the cubic lattice of spacing s = 1, support h = ratio.
-    const double h = ratio;
-    const double h2 = h * h;
-    const double poly6 = 315.0 / (64.0 * std::numbers::pi * std::pow(h, 9));
-    const int reach = static_cast<int>(std::ceil(h));
-    double sum = 0;
-    for (int k = -reach; k <= reach; ++k)
-        for (int j = -reach; j <= reach; ++j)
-            for (int i = -reach; i <= reach; ++i) {
-                const double w = std::max(h2 - double(i * i + j * j + k * k), 0.0);
-                sum += poly6 * w * w * w;
-            }
-    return sum;
-}
+namespace {
 
-double lattice_gradient_sum(double ratio) {
+// Σ over the points x_j of the cubic lattice of spacing 1 within the support h = ratio of
+// term(x_j, |x_j|), with the kernels of the CPU reference (smoothing_kernels_reference.hpp).
+template <class Term>
+double lattice_sum(double ratio, Term term) {
     require_positive(ratio, "smoothing ratio");
-    const double h = ratio;
-    const double spiky = 45.0 / (std::numbers::pi * std::pow(h, 6));
-    const int reach = static_cast<int>(std::ceil(h));
+    const int reach = static_cast<int>(std::ceil(ratio));
     double sum = 0;
     for (int k = -reach; k <= reach; ++k)
         for (int j = -reach; j <= reach; ++j)
             for (int i = -reach; i <= reach; ++i) {
                 const double r = std::sqrt(double(i * i + j * j + k * k));
-                if (r > 0 && r < h)
-                    sum += double(j * j) / r * spiky * (h - r) * (h - r);
+                if (r < ratio)
+                    sum += term(j, r);
             }
     return sum;
+}
+
+}  // namespace
+
+double lattice_density_sum(double ratio) {
+    const reference::SmoothingKernels<double> kernels{ratio};
+    return lattice_sum(ratio, [&](int, double r) { return kernels.poly6(r); });
+}
+
+double lattice_gradient_sum(double ratio) {
+    const reference::SmoothingKernels<double> kernels{ratio};
+    return lattice_sum(ratio, [&](int y, double r) {
+        return r > 0 ? double(y * y) / r * -kernels.spiky_derivative(r) : 0.0;
+    });
 }
 
 EquationOfState equation_of_state_from_string(std::string_view name) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "broadphase/grid_cells.hpp"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/runtime/opencl/buffer_manager.hpp"
 #include "libcompute/runtime/opencl/kernel_manager.hpp"
@@ -34,14 +35,6 @@ constexpr double kReachMargin = 1e-3;
 // positions far below the discretisation error of SPH); beyond it (tanks far from the origin)
 // from the compensated pairs, (hi_i − hi_j) + (lo_i − lo_j), at ~25% more time per step.
 constexpr float kHighPartsError = 1e-5f;
-
-void ensure(BufferManager& buffers, BufferId& id, const char* name, std::size_t bytes) {
-    bytes = std::max<std::size_t>(bytes, 16);
-    if (id == kNoBuffer)
-        id = buffers.create(name, bytes);
-    else if (buffers.size(id) < bytes)
-        buffers.resize(id, bytes, false);
-}
 
 }  // namespace
 
@@ -142,15 +135,15 @@ void SphFastStep::reserve(std::uint32_t count) {
     clusters_ = (count + width_ - 1) / width_;
     pitch_ = clusters_ * width_;
     const std::size_t floats = std::size_t{pitch_} * sizeof(float);
-    ensure(buffers, state_[0], "sph fast state a", kStateArrays * floats);
-    ensure(buffers, state_[1], "sph fast state b", kStateArrays * floats);
-    ensure(buffers, ids_[0], "sph fast ids a", floats);
-    ensure(buffers, ids_[1], "sph fast ids b", floats);
-    ensure(buffers, fields_, "sph fast fields", kFieldArrays * floats);
-    ensure(buffers, keys_, "sph fast keys", floats);
-    ensure(buffers, values_, "sph fast values", floats);
-    ensure(buffers, candidate_counts_, "sph fast candidate counts",
-           std::size_t{clusters_} * sizeof(vp_uint));
+    ensure_buffer(buffers, state_[0], "sph fast", "state a", kStateArrays * floats);
+    ensure_buffer(buffers, state_[1], "sph fast", "state b", kStateArrays * floats);
+    ensure_buffer(buffers, ids_[0], "sph fast", "ids a", floats);
+    ensure_buffer(buffers, ids_[1], "sph fast", "ids b", floats);
+    ensure_buffer(buffers, fields_, "sph fast", "fields", kFieldArrays * floats);
+    ensure_buffer(buffers, keys_, "sph fast", "keys", floats);
+    ensure_buffer(buffers, values_, "sph fast", "values", floats);
+    ensure_buffer(buffers, candidate_counts_, "sph fast", "candidate counts",
+                  std::size_t{clusters_} * sizeof(vp_uint));
 }
 
 void SphFastStep::enter(const SphFastBinding& binding, const vp_sph_params& params) {
@@ -183,8 +176,8 @@ void SphFastStep::sort(const vp_sph_params& params) {
     const Grid grid(params, skin_);
     const std::uint32_t n = binding_.count;
     auto& kernels = context_.kernels();
-    ensure(context_.buffers(), cell_start_, "sph fast cell starts",
-           (std::size_t{grid.key_count} + 1) * sizeof(vp_uint));
+    ensure_buffer(context_.buffers(), cell_start_, "sph fast", "cell starts",
+                  (std::size_t{grid.key_count} + 1) * sizeof(vp_uint));
     kernels.set_args(keys_kernel_, state_[current_], keys_, values_, grid.origin, grid.inverse_row,
                      grid.inverse_fine, grid.rows_y, grid.rows_z, grid.cells_x, n, pitch_);
     kernels.enqueue_elements(keys_kernel_, n, VP_PARTICLE_LOCAL_SIZE);
@@ -202,8 +195,8 @@ void SphFastStep::sort(const vp_sph_params& params) {
     if (capacity_ == 0)
         capacity_ = kInitialCapacity;
     for (;;) {
-        ensure(buffers, candidates_, "sph fast candidates",
-               std::size_t{clusters_} * capacity_ * sizeof(vp_uint));
+        ensure_buffer(buffers, candidates_, "sph fast", "candidates",
+                      std::size_t{clusters_} * capacity_ * sizeof(vp_uint));
         kernels.set_args(candidates_kernel_, keys_, cell_start_, state_[current_], candidates_,
                          candidate_counts_, capacity_, grid.origin, grid.inverse_row,
                          grid.inverse_fine, grid.rows_y, grid.rows_z, grid.cells_x, grid.reach, n,

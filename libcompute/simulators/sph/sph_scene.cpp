@@ -78,6 +78,18 @@ void override_parameters(const JsonNode& node, DataSet& set) {
     }
 }
 
+// The keys every generator has, on top of its own geometry keys (`specific`).
+template <class Spec>
+void read_fluid_keys(const JsonNode& node, std::vector<std::string> specific,
+                     const std::string& generator, Spec& spec) {
+    specific.insert(specific.end(), {"generator", "name", "parameters", "spacing", "speed_of_sound",
+                                     "equation_of_state"});
+    node.check_keys(specific, "sph (" + generator + ")");
+    spec.spacing = positive(node, "spacing", spec.spacing);
+    spec.speed_of_sound = node.number("speed_of_sound", spec.speed_of_sound);
+    spec.equation_of_state = read_eos(node, spec.equation_of_state);
+}
+
 }  // namespace
 
 DataSet read_sph_section(const JsonNode& node) {
@@ -94,46 +106,34 @@ DataSet read_sph_section(const JsonNode& node) {
         }
     };
     if (generator == "dam_break") {
-        node.check_keys({"generator", "name", "parameters", "column_width", "height_ratio", "depth",
-                         "tank_length", "tank_height", "spacing", "speed_of_sound",
-                         "artificial_viscosity", "equation_of_state"},
-                        "sph (dam_break)");
         DamBreakSpec spec;
+        read_fluid_keys(node,
+                        {"column_width", "height_ratio", "depth", "tank_length", "tank_height",
+                         "artificial_viscosity"},
+                        generator, spec);
         spec.column_width = positive(node, "column_width", spec.column_width);
         spec.height_ratio = positive(node, "height_ratio", spec.height_ratio);
         spec.depth = positive(node, "depth", spec.depth);
         spec.tank_length = positive(node, "tank_length", spec.tank_length);
         spec.tank_height = positive(node, "tank_height", spec.tank_height);
-        spec.spacing = positive(node, "spacing", spec.spacing);
-        spec.speed_of_sound = node.number("speed_of_sound", spec.speed_of_sound);
         spec.artificial_viscosity = node.number("artificial_viscosity", spec.artificial_viscosity);
-        spec.equation_of_state = read_eos(node, spec.equation_of_state);
         build([&] { build_dam_break(set, spec); });
     } else if (generator == "hydrostatic_column") {
-        node.check_keys({"generator", "name", "parameters", "width", "height", "spacing",
-                         "speed_of_sound", "equation_of_state"},
-                        "sph (hydrostatic_column)");
         HydrostaticSpec spec;
+        read_fluid_keys(node, {"width", "height"}, generator, spec);
         spec.width = positive(node, "width", spec.width);
         spec.height = positive(node, "height", spec.height);
-        spec.spacing = positive(node, "spacing", spec.spacing);
-        spec.speed_of_sound = node.number("speed_of_sound", spec.speed_of_sound);
-        spec.equation_of_state = read_eos(node, spec.equation_of_state);
         build([&] { build_hydrostatic_column(set, spec); });
     } else if (generator == "drop_into_tank") {
-        node.check_keys(
-            {"generator", "name", "parameters", "tank_width", "tank_height", "pool_depth",
-             "drop_size", "drop_height", "spacing", "speed_of_sound", "equation_of_state"},
-            "sph (drop_into_tank)");
         DropSpec spec;
+        read_fluid_keys(node,
+                        {"tank_width", "tank_height", "pool_depth", "drop_size", "drop_height"},
+                        generator, spec);
         spec.tank_width = positive(node, "tank_width", spec.tank_width);
         spec.tank_height = positive(node, "tank_height", spec.tank_height);
         spec.pool_depth = positive(node, "pool_depth", spec.pool_depth);
         spec.drop_size = positive(node, "drop_size", spec.drop_size);
         spec.drop_height = positive(node, "drop_height", spec.drop_height);
-        spec.spacing = positive(node, "spacing", spec.spacing);
-        spec.speed_of_sound = node.number("speed_of_sound", spec.speed_of_sound);
-        spec.equation_of_state = read_eos(node, spec.equation_of_state);
         build([&] { build_drop_into_tank(set, spec); });
     } else {
         generator_node.fail("unknown SPH generator '" + generator +
