@@ -11,6 +11,10 @@
 // Each iteration renders one frame and waits for it (glFinish); the data does not change between
 // frames, so nothing is uploaded: upload/N measures that separately (the only O(N) CPU work per
 // changed frame). Counters: ms_per_frame, fps.
+// fluid/N: the SPH fluid renderer (thesis §7.2) on a dam-break column of N particles at rest
+// (sph::build_dam_break, a × 2a × a, s = 5 mm) in its tank, seen whole: "spheres" draws the
+// particles as spheres (effect fluid off), "fluid" the splat + bounds + ray march alone, "all"
+// with shadows, environment and the rest. Counter slices: the frustum grid's depth.
 // Under llvmpipe (Xvfb) the GPU is the CPU: the machine is shared, compare within one run.
 #include <benchmark/benchmark.h>
 
@@ -18,6 +22,7 @@
 #include <memory>
 
 #include "bench_scenes.hpp"
+#include "libcompute/simulators/sph/sph_scenes.hpp"
 #include "viewer/renderer.hpp"
 #include "viewer/window.hpp"
 
@@ -47,9 +52,10 @@ const DataSet& scene(std::size_t n) {
     return sets->active();
 }
 
-void frame(benchmark::State& state, const char* effects) {
+// Renders `set` whole (fit_camera) with `effects` once per iteration, each frame waited for:
+// counters ms_per_frame and fps.
+void time_frames(benchmark::State& state, const DataSet& set, const char* effects) {
     auto& c = context();
-    const DataSet& set = scene(std::size_t(state.range(0)));
     c.renderer.set_scene_box(scene_box(set));
     RenderSettings settings;
     settings.effects = parse_effects(effects);
@@ -72,7 +78,43 @@ void frame(benchmark::State& state, const char* effects) {
     const double per_frame = seconds / double(state.iterations());
     state.counters["ms_per_frame"] = 1e3 * per_frame;
     state.counters["fps"] = 1.0 / per_frame;
-    state.counters["spheres"] = double(c.renderer.stats().spheres);
+}
+
+void frame(benchmark::State& state, const char* effects) {
+    time_frames(state, scene(std::size_t(state.range(0))), effects);
+    state.counters["spheres"] = double(context().renderer.stats().spheres);
+}
+
+// A dam-break column of `cells` × 2 `cells` × `cells` lattice spacings, built once per size.
+const DataSet& fluid_scene(int cells) {
+    static int built = 0;
+    static std::unique_ptr<DataSet> set;
+    if (built != cells) {
+        sph::DamBreakSpec spec;
+        spec.column_width = cells * spec.spacing;
+        spec.depth = spec.column_width;
+        spec.tank_length = 3 * spec.column_width;
+        spec.tank_height = 2.5 * spec.column_width;
+        set = std::make_unique<DataSet>("dam break");
+        sph::build_dam_break(*set, spec);
+        built = cells;
+    }
+    return *set;
+}
+
+void fluid(benchmark::State& state, const char* effects) {
+    const DataSet& set = fluid_scene(int(state.range(0)));
+    time_frames(state, set, effects);
+    state.counters["particles"] = double(set.group(sph::kFluid).size());
+    state.counters["slices"] = double(context().renderer.stats().fluid_grid.z);
+}
+
+// Columns of 20, 32, 50 and 64 spacings: 16 000, 65 536, 250 000 and 524 288 particles.
+void fluid_sizes(benchmark::internal::Benchmark* b) {
+    for (long cells : {20L, 32L, 50L, 64L})
+        b->Arg(cells);
+    b->Iterations(3);
+    b->UseManualTime()->Unit(benchmark::kMillisecond);
 }
 
 void upload(benchmark::State& state) {
@@ -100,6 +142,9 @@ BENCHMARK_CAPTURE(frame, shadows, "shadows")->Apply(sizes);
 BENCHMARK_CAPTURE(frame, environment, "environment")->Apply(sizes);
 BENCHMARK_CAPTURE(frame, ssao, "ssao")->Apply(sizes);
 BENCHMARK_CAPTURE(frame, all, "all")->Apply(sizes);
+BENCHMARK_CAPTURE(fluid, spheres, "none")->Apply(fluid_sizes);
+BENCHMARK_CAPTURE(fluid, fluid, "fluid")->Apply(fluid_sizes);
+BENCHMARK_CAPTURE(fluid, all, "all")->Apply(fluid_sizes);
 BENCHMARK(upload)->Arg(65536)->Arg(1048576)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace

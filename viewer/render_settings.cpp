@@ -21,6 +21,8 @@ bool* effect_flag(Effects& effects, std::string_view name) {
         return &effects.ssao;
     if (name == "halo")
         return &effects.halo;
+    if (name == "fluid")
+        return &effects.fluid;
     std::string known;
     for (const char* effect : kEffectNames)
         known += (known.empty() ? "" : ", ") + std::string(effect);
@@ -52,7 +54,7 @@ StereoMode parse_stereo_mode(std::string_view name) {
 }
 
 Effects parse_effects(std::string_view list) {
-    Effects effects{false, false, false, false, false, false, false};
+    Effects effects{false, false, false, false, false, false, false, false};
     if (list == "all") {
         for (const char* name : kEffectNames)
             set_effect(effects, name, true);

@@ -19,11 +19,12 @@ struct Effects {
     bool overlay = true;      // text: FPS, steps/s, messages
     bool ssao = false;        // screen-space ambient occlusion + separable blur (costly on CPUs)
     bool halo = true;         // the selection halo around selected objects
+    bool fluid = true;        // SPH particles as a ray-marched fluid (§7.2); off: as spheres
 };
 
 // Names as the command line and the toggle commands use them.
 inline constexpr const char* kEffectNames[] = {"shadows", "environment", "texture", "planes",
-                                               "overlay", "ssao",        "halo"};
+                                               "overlay", "ssao",        "halo",    "fluid"};
 // "none", "all", or a comma-separated list of effect names (the others off). Error naming an
 // unknown effect and listing the known ones.
 Effects parse_effects(std::string_view list);
@@ -57,6 +58,9 @@ struct RenderSettings {
         {{-0.35f, -1.f, -0.25f}, {0.78f, 0.76f, 0.72f}},
         {{0.6f, -0.45f, 0.7f}, {0.30f, 0.32f, 0.38f}}};
     float ambient = 0.22f;
+    // A directory of six face images (px.png … nz.png, viewer/sky_box.hpp); empty: the built-in
+    // sky. Loaded again when it changes.
+    std::string sky_box;
     glm::vec3 material_colour{0.78f, 0.80f, 0.86f};  // uncoloured bodies
     glm::vec3 background{0.08f, 0.09f, 0.11f};       // without the sky box
     glm::vec3 sink_colour{0.10f, 0.75f, 0.35f};      // LabSphere sinks (thesis §7.1)
@@ -71,6 +75,17 @@ struct RenderSettings {
     std::string selection_attribute = "selected";
     glm::vec3 halo_colour{1.f, 0.62f, 0.1f};
     int halo_radius = 12;
+    // The SPH fluid renderer (thesis §7.2, docs/viewer.md "Fluids"): the particles' smoothed
+    // density ρ/ρ0 splatted into a view-frustum grid of fluid_grid_tile × fluid_grid_tile pixels
+    // per cell and slices of fluid_slice_fraction · h in depth, ray marched per pixel.
+    glm::vec3 fluid_colour{0.10f, 0.38f, 0.62f};
+    float fluid_absorption = 0.12f;     // optical depth per smoothing length h of fluid at ρ0
+    float fluid_iso_density = 0.5f;     // ρ/ρ0 of the surface
+    int fluid_grid_tile = 4;            // pixels per grid cell (each direction)
+    float fluid_slice_fraction = 0.5f;  // slice thickness in units of h
+    // The splat's kernel radius in units of the simulation's h: a wider kernel smooths the
+    // particle-scale bumps of a free surface (the thickness, a mass per area, stays the same).
+    float fluid_kernel_scale = 1.5f;
     StereoMode stereo = StereoMode::Off;
     float eye_separation = 0.f;  // world units; 0: 1/30 of the camera distance
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -13,6 +14,9 @@
 #include "viewer/detail/bitmap_font.hpp"
 #include "viewer/detail/gl.hpp"
 #include "viewer/detail/gl_program.hpp"
+#include "viewer/detail/gl_textures.hpp"
+#include "viewer/fluid_renderer.hpp"
+#include "viewer/sky_box.hpp"
 
 namespace viper::viewer {
 
@@ -75,6 +79,10 @@ struct SphereBatch {
     bool has_radius = false, has_orientation = false, has_half_length = false;
     bool has_selection = false, has_half_extents = false;
     int value_components = 0;  // 0: not coloured
+    // SPH particles with the fluid parameters: drawn by the FluidRenderer (effect "fluid").
+    bool fluid = false;
+    float smoothing_length = 0.f, particle_volume = 0.f;
+    glm::vec3 lo{0.f}, hi{0.f};  // bounds of the centres
 };
 
 // LabSphere wedges: three corners each.
@@ -90,27 +98,8 @@ struct PlaneBatch {
     GLsizei count = 0;
 };
 
-GLuint make_texture(GLenum internal_format, int width, int height, GLenum format, GLenum type) {
-    GLuint texture = 0;
-    glGenTextures(1, &texture);
-    glBindTexture(GL_TEXTURE_2D, texture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), width, height, 0, format, type, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    return texture;
-}
-
-void check_framebuffer(const char* what) {
-    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw Error(std::string("the ") + what + " framebuffer is incomplete (status 0x" + [&] {
-            char hex[16];
-            std::snprintf(hex, sizeof hex, "%04x", status);
-            return std::string(hex);
-        }() + ")");
-}
+using detail::check_framebuffer;
+using detail::make_texture;
 
 // The G-buffer (thesis §4.2) and the image it is composed into; both share one depth texture so
 // the transparent planes are depth tested against the ray-cast surfaces.
@@ -303,6 +292,7 @@ struct Renderer::Impl {
     float boundary_radius = 0.f;  // the double-sphere boundary's outer radius, 0: none
     Targets targets;
     ShadowMaps shadows;
+    SkyBox sky;  // RenderSettings::sky_box, on texture unit 8 while rendering
     GLuint empty_vao = 0, text_vao = 0, font = 0, noise = 0;
     std::array<GLuint, 2> eyes{};  // the left and right eye images (stereo)
     int eyes_width = 0, eyes_height = 0;
@@ -313,6 +303,7 @@ struct Renderer::Impl {
     float max_radius = 0.f;
     bool any_selection = false;  // a drawn group has the selection attribute
     RenderStats stats;
+    FluidRenderer fluid;
 
     Impl() {
         glGenVertexArrays(1, &empty_vao);
@@ -720,6 +711,9 @@ struct Renderer::Impl {
         for (auto& [name, batch] : spheres) {
             if (batch.count == 0 || (selected_only && !batch.has_selection))
                 continue;
+            // The fluid renderer draws these; they still cast their shadows as spheres.
+            if (batch.fluid && settings.effects.fluid && !depth_only)
+                continue;
             Program& program = program_for(batch.kind, depth_only);
             program.use();
             set_view_uniforms(program, view);
@@ -783,6 +777,8 @@ struct Renderer::Impl {
                         std::to_string(settings.lights.size()));
         stats.spheres = 0;
         stats.planes = 0;
+        stats.fluid_particles = 0;
+        stats.fluid_grid = glm::ivec3(0);
         targets.resize(width, height);
         const float aspect = float(width) / float(height);
         const glm::mat4 view_m = view_matrix(camera);
@@ -857,12 +853,18 @@ struct Renderer::Impl {
             program.set("environment_enabled", int(settings.effects.environment));
             program.set("eye_position", view.eye);
             program.set("ambient", settings.ambient);
+            program.set("sky_box", 8);
+            program.set("sky_sun", int(sky.builtin()));
         };
         glActiveTexture(GL_TEXTURE4);
         glBindTexture(GL_TEXTURE_2D, shadows.size ? shadows.depth[0] : 0);
         glActiveTexture(GL_TEXTURE5);
         glBindTexture(GL_TEXTURE_2D, shadows.size ? shadows.depth[1] : 0);
-        // Texture units: 0–3 the G-buffer, 4–5 the shadow maps, 6 the ambient occlusion.
+        // Texture units: 0–3 the G-buffer, 4–5 the shadow maps, 6 the ambient occlusion, 7 the
+        // halo, 8 the sky box (a cube map; loaded again when settings.sky_box changed).
+        sky.use(settings.sky_box);
+        glActiveTexture(GL_TEXTURE8);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, sky.texture());
         glActiveTexture(GL_TEXTURE6);
         glBindTexture(GL_TEXTURE_2D, targets.occlusion[2]);
         const GLuint gbuffer_textures[4] = {targets.position, targets.normal, targets.surface,
@@ -893,6 +895,9 @@ struct Renderer::Impl {
         glBindVertexArray(empty_vao);
         glDrawArrays(GL_TRIANGLES, 0, 3);
 
+        // The fluid (§7.2) over the lit image; it writes its surface's depth for the planes.
+        draw_fluids(camera, view_m, projection, settings, set_shading);
+
         // Transparent planes, depth tested against the ray-cast surfaces, not writing depth.
         if (settings.effects.planes && !walls.empty()) {
             glEnable(GL_DEPTH_TEST);
@@ -918,6 +923,30 @@ struct Renderer::Impl {
         glBindVertexArray(0);
         glActiveTexture(GL_TEXTURE0);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+
+    void draw_fluids(const Camera& camera, const glm::mat4& view_m, const glm::mat4& projection,
+                     const RenderSettings& settings,
+                     const std::function<void(Program&)>& set_shading) {
+        std::vector<FluidParticles> fluids;
+        for (const auto& [name, batch] : spheres)
+            if (batch.fluid && batch.count > 0 && settings.effects.fluid)
+                fluids.push_back({batch.position.id, batch.count,
+                                  settings.fluid_kernel_scale * batch.smoothing_length,
+                                  batch.particle_volume, batch.lo, batch.hi});
+        // Called without fluids too: the fluid renderer then forgets its last surface.
+        glActiveTexture(GL_TEXTURE4);
+        glBindTexture(GL_TEXTURE_2D, shadows.size ? shadows.depth[0] : 0);
+        glActiveTexture(GL_TEXTURE5);
+        glBindTexture(GL_TEXTURE_2D, shadows.size ? shadows.depth[1] : 0);
+        fluid.render(
+            fluids, {view_m, projection, camera_eye(camera), camera.near_plane}, settings,
+            {targets.width, targets.height, targets.colour, targets.depth, targets.position},
+            set_shading);
+        stats.fluid_particles += fluid.stats().particles;
+        stats.fluid_grid = fluid.stats().grid;
+        glBindFramebuffer(GL_FRAMEBUFFER, targets.image);  // the planes are drawn next
+        glViewport(0, 0, targets.width, targets.height);
     }
 
     void draw_overlay(const std::vector<std::string>& lines) {
@@ -975,6 +1004,39 @@ struct Renderer::Impl {
             throw Error(std::string(what) + ": nothing rendered yet");
     }
 };
+
+namespace {
+
+// SPH particles (group type sph_particle) become a fluid when the data set has the fluid
+// parameters (docs/sph.md): h = smoothing_length, the volume m/ρ0 of particle_mass/rest_density.
+// The bounds of the centres (O(N), like the upload they follow) give the fluid grid its depth.
+void set_fluid(SphereBatch& batch, const ObjectGroup& group, const Parameters& parameters) {
+    batch.fluid = false;
+    if (group.type() != ObjectType::SphParticle || !parameters.has("smoothing_length") ||
+        !parameters.has("particle_mass") || !parameters.has("rest_density"))
+        return;
+    batch.smoothing_length = parameters.as<float>("smoothing_length");
+    const float rest_density = parameters.as<float>("rest_density");
+    batch.particle_volume =
+        rest_density > 0.f ? parameters.as<float>("particle_mass") / rest_density : 0.f;
+    if (!(batch.smoothing_length > 0.f) || !(batch.particle_volume > 0.f))
+        return;
+    const Attribute& position = group.attribute("position");
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    {
+        const auto lock = position.lock();
+        for (std::size_t i = 0; i < std::size_t(batch.count); ++i) {
+            const auto& p = position.at<Float3>(i);
+            lo = glm::min(lo, glm::vec3(p.x, p.y, p.z));
+            hi = glm::max(hi, glm::vec3(p.x, p.y, p.z));
+        }
+    }
+    batch.lo = lo;
+    batch.hi = hi;
+    batch.fluid = batch.count > 0;
+}
+
+}  // namespace
 
 SceneBox scene_box(const DataSet& set) {
     const auto& parameters = set.parameters();
@@ -1038,8 +1100,11 @@ void Renderer::upload(const DataSet& set, const RenderSettings& settings) {
                                   : group.type() == ObjectType::Box      ? BodyKind::Box
                                                                          : BodyKind::Sphere;
             impl_->upload_bodies(group, kind, settings);
-            if (impl_->spheres.count(group.name()))
-                impl_->spheres[group.name()].sink = group.type() == ObjectType::Sink;
+            if (impl_->spheres.count(group.name())) {
+                auto& batch = impl_->spheres[group.name()];
+                batch.sink = group.type() == ObjectType::Sink;
+                set_fluid(batch, group, set.parameters());
+            }
             seen_spheres.push_back(group.name());
         } else if (group.type() == ObjectType::Plane) {
             impl_->upload_planes(group);
@@ -1060,6 +1125,27 @@ void Renderer::upload(const DataSet& set, const RenderSettings& settings) {
             }
         }
     };
+    // An SPH tank's walls are penalty forces on the domain's faces, not plane groups: drawn as
+    // the six faces of the domain box, like a DEM scene's walls.
+    const bool any_fluid = std::any_of(impl_->spheres.begin(), impl_->spheres.end(),
+                                       [](const auto& entry) { return entry.second.fluid; });
+    if (seen_planes.empty() && any_fluid && set.parameters().has("domain_min") &&
+        set.parameters().has("domain_max")) {
+        const auto lo = set.parameters().as<Float3>("domain_min");
+        const auto hi = set.parameters().as<Float3>("domain_max");
+        DataSet tank("tank");
+        auto& faces = tank.add_group("tank walls", ObjectType::Plane, 6);
+        auto& point = faces.add_attribute("point", ElementType::Float3, Float3{});
+        auto& normal = faces.add_attribute("normal", ElementType::Float3, Float3{});
+        const Float3 inward[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                  {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+        for (std::size_t i = 0; i < 6; ++i) {
+            point.set(i, i % 2 == 0 ? lo : hi);
+            normal.set(i, inward[i]);
+        }
+        impl_->upload_planes(faces);
+        seen_planes.push_back(faces.name());
+    }
     prune(impl_->spheres, seen_spheres);
     prune(impl_->walls, seen_planes);
     prune(impl_->wedges, seen_wedges);
@@ -1131,6 +1217,11 @@ std::vector<float> Renderer::read_depth() const {
         std::copy_n(&bottom_up[std::size_t(t.height - 1 - y) * t.width], t.width,
                     &depth[std::size_t(y) * t.width]);
     return depth;
+}
+
+std::vector<glm::vec4> Renderer::read_fluid_surface() const {
+    impl_->require_image("read_fluid_surface");
+    return impl_->fluid.read_surface();
 }
 
 const RenderStats& Renderer::stats() const {

@@ -10,7 +10,9 @@
 //
 // Groups drawn: every group of type sphere, sph_particle or sink with a Float3 "position"
 // (optional: Float "radius", else RenderSettings::default_radius; Quaternion "orientation"), and
-// every group of type plane with Float3 "point" and "normal" (docs/viewer.md).
+// every group of type plane with Float3 "point" and "normal" (docs/viewer.md). SPH particles of
+// a data set with the fluid parameters are drawn by the FluidRenderer instead (thesis §7.2,
+// effect "fluid"): splatted into a view-frustum grid and ray marched.
 //
 // Threads: all calls from the thread that owns the OpenGL context (the render thread). upload()
 // reads attributes under their locks, so a simulator may run meanwhile; it is the only O(N) CPU
@@ -46,7 +48,9 @@ bool drawn_as_spheres(ObjectType type);
 struct RenderStats {
     std::size_t spheres = 0;  // drawn by the last render()
     std::size_t planes = 0;
-    std::size_t uploaded_bytes = 0;  // by the last upload()
+    std::size_t uploaded_bytes = 0;   // by the last upload()
+    std::size_t fluid_particles = 0;  // SPH particles drawn as a fluid by the last render()
+    glm::ivec3 fluid_grid{0};         // its frustum grid: tiles × tiles × slices in use
 };
 
 class Renderer {
@@ -78,6 +82,9 @@ class Renderer {
     // The last image, top row first; the depth buffer of the G-buffer ([0, 1], 1 = nothing).
     Image read_image() const;
     std::vector<float> read_depth() const;
+    // Per pixel of the last render, top row first: the fluid surface's world normal (xyz, 0
+    // where the ray met no surface) and the thickness ∫ρ/ρ0 ds of fluid along the ray (w).
+    std::vector<glm::vec4> read_fluid_surface() const;
     const RenderStats& stats() const;
 
   private:

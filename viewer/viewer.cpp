@@ -64,12 +64,15 @@ struct Viewer::Impl {
         if (snapshot->pending.exchange(true))
             return;
         last_request = Clock::now();
-        simulator.submit(commands::Custom{"viewer snapshot", [state = snapshot](Simulator& sim) {
-                                              state->active.store(&sim.data_sets().active());
-                                              state->iteration.store(sim.iteration());
-                                              state->generation.fetch_add(1);
-                                              state->pending.store(false);
-                                          }});
+        // A Read: the simulator copies its state to the host and goes on with its device state
+        // as it was (for DEM no neighbour-list rebuild, for SPH no re-sort per snapshot).
+        simulator.submit(
+            commands::Read{"viewer snapshot", [state = snapshot](const Simulator& sim) {
+                               state->active.store(&sim.data_sets().active());
+                               state->iteration.store(sim.iteration());
+                               state->generation.fetch_add(1);
+                               state->pending.store(false);
+                           }});
     }
 
     bool wait_for_snapshot() {
@@ -225,7 +228,8 @@ struct Viewer::Impl {
                         (simulator.is_paused() ? "  PAUSED" : ""));
         const auto& drawn = renderer.stats();
         lines.push_back(
-            format("SPHERES %.0f  PLANES %.0f", double(drawn.spheres), double(drawn.planes)));
+            format("SPHERES %.0f  PLANES %.0f", double(drawn.spheres), double(drawn.planes)) +
+            (drawn.fluid_particles ? format("  FLUID %.0f", double(drawn.fluid_particles)) : ""));
         const auto now = Clock::now();
         while (!messages.empty() && messages.front().second < now)
             messages.pop_front();

@@ -5,7 +5,7 @@
 //   1. turns input (Input: mouse/keyboard or a dummy) into camera moves, simulator commands
 //      (pause, single step, reset, switch data set) and render commands;
 //   2. processes its own RenderQueue (commands from any thread);
-//   3. asks the simulator for a snapshot: a Custom command that runs between iterations, after the
+//   3. asks the simulator for a snapshot: a Read command that runs between iterations, after the
 //      simulator brought its host attributes up to date (Simulator::before_commands), and marks a
 //      new generation; when one arrived, uploads the active data set (Renderer::upload, under the
 //      attributes' locks) — the only O(N) CPU work, and not more often than min_snapshot_interval;
@@ -36,8 +36,8 @@ struct ViewerOptions {
     bool present = true;           // copy frames to the window (false: offscreen only)
     int width = 0, height = 0;     // image size; 0: the window's framebuffer size
     std::optional<Camera> camera;  // else fit_camera(the scene box)
-    // Snapshots are commands for the simulator: each costs it a host copy and, for DEM, one
-    // neighbour-list rebuild, so the viewer asks at most this often.
+    // Snapshots are commands for the simulator (commands::Read): each costs it a device → host
+    // copy, so the viewer asks at most this often.
     std::chrono::milliseconds min_snapshot_interval{33};
     std::chrono::seconds snapshot_timeout{120};  // for the first and the last frame
 };

@@ -98,23 +98,7 @@ void run(const RunOptions& options) {
     const auto broadphase = choose_broadphase(options, loaded, dem_options.broadphase);
     dem_options.broadphase = broadphase.method;
     dem_options.rebuild = broadphase.rebuild;
-    dem_options.program = options.program.value_or(loaded.run.program.value_or("fast"));
-    // The fast program has no LabSphere steps (docs/labsphere.md): such scenes default to the
-    // thesis program; asking for fast explicitly gets the simulator's refusal.
-    if (!options.program && !loaded.run.program) {
-        bool labsphere_objects = false;
-        for (const DataSet& set : data_sets.all())
-            labsphere_objects = labsphere_objects || labsphere::has_labsphere_objects(set);
-        if (labsphere_objects) {
-            dem_options.program = "thesis";
-            std::cerr << "the scene has LabSphere objects (wedges, sinks, double-sphere "
-                         "boundary): running the thesis program (the fast one has no such "
-                         "steps)\n";
-        }
-    }
-    if (dem_options.program == "fast" && dem_options.rebuild->rule == RebuildRule::fixed_skip)
-        std::cerr << "warning: the fast program rebuilds its lists by displacement, never later "
-                     "than fixed_skip would; use --program thesis for the thesis's fixed skip\n";
+    dem_options.program = choose_dem_program(options, loaded, data_sets, broadphase.rebuild);
     output::CheckpointMeta resumed;
     if (!options.restart.empty()) {
         auto checkpoint = output::load_checkpoint(options.restart);
@@ -141,7 +125,7 @@ void run(const RunOptions& options) {
 
 }  // namespace
 
-ChosenBroadphase choose_broadphase(const RunOptions& options, const scene::Scene& scene,
+ChosenBroadphase choose_broadphase(const SimulationChoices& options, const scene::Scene& scene,
                                    const std::string& fallback) {
     const auto& chosen = scene.run.broadphase;
     ChosenBroadphase result;
@@ -155,6 +139,54 @@ ChosenBroadphase choose_broadphase(const RunOptions& options, const scene::Scene
         rebuild.max_speed = options.max_speed;
     result.rebuild = with_overrides(default_rebuild_policy(result.method), rebuild);
     return result;
+}
+
+std::string choose_dem_program(const SimulationChoices& options, const scene::Scene& scene,
+                               const DataSets& data_sets, const RebuildPolicy& rebuild) {
+    std::string program = options.program.value_or(scene.run.program.value_or("fast"));
+    // The fast program has no LabSphere steps (docs/labsphere.md): such scenes default to the
+    // thesis program; asking for fast explicitly gets the simulator's refusal.
+    if (!options.program && !scene.run.program) {
+        bool labsphere_objects = false;
+        for (const DataSet& set : data_sets.all())
+            labsphere_objects = labsphere_objects || labsphere::has_labsphere_objects(set);
+        if (labsphere_objects) {
+            program = "thesis";
+            std::cerr << "the scene has LabSphere objects (wedges, sinks, double-sphere "
+                         "boundary): running the thesis program (the fast one has no such "
+                         "steps)\n";
+        }
+    }
+    if (program == "fast" && rebuild.rule == RebuildRule::fixed_skip)
+        std::cerr << "warning: the fast program rebuilds its lists by displacement, never later "
+                     "than fixed_skip would; use --program thesis for the thesis's fixed skip\n";
+    return program;
+}
+
+std::string choose_sph_program(const SimulationChoices& options, const scene::Scene& scene) {
+    std::string program = options.program.value_or(scene.run.program.value_or("fast"));
+    if (program != "readable" && program != "fast")
+        throw Error("--program " + program +
+                    ": an SPH scene runs the 'readable' or the 'fast' program");
+    return program;
+}
+
+void add_simulation_options(CLI::App& command, SimulationChoices& choices) {
+    command.add_option("--broadphase", choices.broadphase,
+                       "Neighbour search method: " + broadphase_name_list());
+    command.add_option("--rebuild", choices.rebuild,
+                       "When to rebuild it: every_step, displacement, fixed_skip");
+    command
+        .add_option("--offset", choices.offset,
+                    "Offset (Verlet skin) as a fraction of the largest radius")
+        ->check(CLI::NonNegativeNumber);
+    command.add_option("--max-speed", choices.max_speed, "v_max for fixed_skip rebuilds [m/s]")
+        ->check(CLI::PositiveNumber);
+    command
+        .add_option("--program", choices.program,
+                    "Step program: DEM fast (default; thesis for LabSphere scenes), thesis (the "
+                    "reference), fused (docs/dem.md); SPH readable, fast (default, docs/sph.md)")
+        ->check(CLI::IsMember({"thesis", "fused", "fast", "readable"}));
 }
 
 ChosenOutputs choose_outputs(const RunOptions& options, const scene::Scene& scene,
@@ -195,21 +227,7 @@ void add_run_command(CLI::App& app) {
     command->add_option("-o,--out", options->out, "Directory for frames");
     command->add_option("-f,--format", options->format, "Frame format: vtk|vtp, lammps, xyz, csv");
     command->add_option("-e,--every", options->every, "Write a frame every K steps");
-    command->add_option("--broadphase", options->broadphase,
-                        "Neighbour search method: " + broadphase_name_list());
-    command->add_option("--rebuild", options->rebuild,
-                        "When to rebuild it: every_step, displacement, fixed_skip");
-    command
-        ->add_option("--offset", options->offset,
-                     "Offset (Verlet skin) as a fraction of the largest radius")
-        ->check(CLI::NonNegativeNumber);
-    command->add_option("--max-speed", options->max_speed, "v_max for fixed_skip rebuilds [m/s]")
-        ->check(CLI::PositiveNumber);
-    command
-        ->add_option("--program", options->program,
-                     "Step program: DEM fast (default), thesis (the reference), fused "
-                     "(docs/dem.md); SPH readable, fast (default, docs/sph.md)")
-        ->check(CLI::IsMember({"thesis", "fused", "fast", "readable"}));
+    add_simulation_options(*command, *options);
     command->add_option("--checkpoint", options->checkpoint, "Checkpoint file to write");
     command->add_option("--checkpoint-every", options->checkpoint_every,
                         "Write the checkpoint every K steps (and at the end)");

@@ -94,10 +94,7 @@ void run_sph(const RunOptions& options, scene::Scene loaded) {
     const auto broadphase = choose_broadphase(options, loaded, sph_options.broadphase);
     sph_options.broadphase = broadphase.method;
     sph_options.rebuild = broadphase.rebuild;
-    sph_options.program = options.program.value_or(loaded.run.program.value_or("fast"));
-    if (sph_options.program != "readable" && sph_options.program != "fast")
-        throw Error("--program " + sph_options.program +
-                    ": an SPH scene runs the 'readable' or the 'fast' program");
+    sph_options.program = choose_sph_program(options, loaded);
     output::CheckpointMeta resumed;
     if (!options.restart.empty()) {
         auto checkpoint = output::load_checkpoint(options.restart);

@@ -1,5 +1,5 @@
-// run_support.hpp — what `viper run` shares between its DEM and SPH runs: the options and the
-// progress line.
+// run_support.hpp — what `viper run` shares between its DEM and SPH runs (the options and the
+// progress line), and with `viper view` (the neighbour search and program choices).
 #pragma once
 
 #include <unistd.h>
@@ -12,27 +12,40 @@
 #include <optional>
 #include <string>
 
+#include "broadphase/rebuild_policy.hpp"
+#include "libcompute/runtime/data/data_set.hpp"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/output/checkpoint.hpp"
 #include "libcompute/simulators/output/frame_writer.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace viper::cli {
 
-struct RunOptions {
+// The neighbour search and the step program, as `viper run` and `viper view` take them.
+struct SimulationChoices {
+    std::optional<std::string> broadphase;  // else the scene's, else the simulator's default
+    std::optional<std::string> rebuild;
+    std::optional<float> offset;
+    std::optional<float> max_speed;
+    // Else the scene's "run.program", else "fast": for DEM bit-identical to the thesis program
+    // (the library's reference default) and several times faster (docs/dem.md).
+    std::optional<std::string> program;
+};
+
+// --broadphase, --rebuild, --offset, --max-speed, --program (run_command.cpp).
+void add_simulation_options(CLI::App& command, SimulationChoices& choices);
+
+struct RunOptions : SimulationChoices {
     std::string scene;  // empty: the embedded default scene
     std::optional<std::uint64_t> steps;
     std::string device;
     std::optional<std::string> out;
     std::optional<std::string> format;
     std::optional<std::uint64_t> every;
-    std::optional<std::string> broadphase;  // else the scene's, else DemOptions' default
-    std::optional<std::string> rebuild;
-    std::optional<float> offset;
-    std::optional<float> max_speed;
-    // Else the scene's "run.program", else "fast": bit-identical to the thesis program (the
-    // library's reference default) and several times faster (docs/dem.md).
-    std::optional<std::string> program;
     std::string checkpoint;  // file to write
     std::uint64_t checkpoint_every = 0;
     std::string restart;  // checkpoint to continue from
@@ -109,8 +122,18 @@ struct ChosenBroadphase {
     std::string method;
     RebuildPolicy rebuild;
 };
-ChosenBroadphase choose_broadphase(const RunOptions& options, const scene::Scene& scene,
+ChosenBroadphase choose_broadphase(const SimulationChoices& options, const scene::Scene& scene,
                                    const std::string& fallback);
+
+// The DEM step program: the command line's, else the scene's "run.program", else "fast" — but
+// "thesis" for data sets with LabSphere objects (the fast program has no such steps; asking for
+// fast explicitly gets the simulator's refusal). Says so on stderr, and warns that the fast
+// program rebuilds by displacement when `rebuild` asks for fixed_skip.
+std::string choose_dem_program(const SimulationChoices& options, const scene::Scene& scene,
+                               const DataSets& data_sets, const RebuildPolicy& rebuild);
+// The SPH step program: the command line's, else the scene's, else "fast"; Error for a name
+// that is not an SPH program.
+std::string choose_sph_program(const SimulationChoices& options, const scene::Scene& scene);
 
 // The outputs the command line and the scene's "run" section ask for (the command line wins);
 // frames of `group`. `writer` owns the frame writer that outputs.writer points to.

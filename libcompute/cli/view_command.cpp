@@ -9,11 +9,13 @@
 #include <string>
 
 #include "libcompute/cli/commands.hpp"
+#include "libcompute/cli/run_support.hpp"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_simulator.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
 #include "libcompute/simulators/sph/sph_simulator.hpp"
 #include "viewer/input.hpp"
+#include "viewer/sky_box.hpp"
 #include "viewer/viewer.hpp"
 #include "viewer/window.hpp"
 
@@ -21,18 +23,18 @@ namespace viper::cli {
 
 namespace {
 
-struct ViewOptions {
+// The neighbour search and the program are chosen as `viper run` chooses them (run_support.hpp).
+struct ViewOptions : SimulationChoices {
     std::string scene;  // empty: the embedded default scene
     std::uint64_t frames = 0;
     std::string screenshot;
     std::string size = "1280x720";
-    std::string effects = "shadows,environment,texture,planes,overlay,halo";
+    std::string effects = "shadows,environment,texture,planes,overlay,halo,fluid";
     std::string stereo = "off";
     std::string device;
     std::string colour;  // attribute to colour by
     std::optional<float> colour_min, colour_max;
-    std::optional<std::string> program;
-    std::optional<std::string> broadphase;
+    std::string sky_box;  // directory of six faces (viewer/sky_box.hpp); empty: the built-in sky
     bool paused = false;
 };
 
@@ -54,6 +56,7 @@ void view(const ViewOptions& options) {
     viewer_options.settings.stereo = viewer::parse_stereo_mode(options.stereo);
     viewer_options.settings.colouring = {options.colour, options.colour_min.value_or(0.f),
                                          options.colour_max.value_or(1.f)};
+    viewer_options.settings.sky_box = options.sky_box;
     viewer_options.frames = options.frames;
     viewer_options.screenshot = options.screenshot;
     viewer_options.start_simulation = !options.paused;
@@ -66,6 +69,8 @@ void view(const ViewOptions& options) {
     std::cerr << scene::summary(loaded);
     for (const auto& warning : loaded.warnings)
         std::cerr << "warning: " << warning << "\n";
+    if (!options.sky_box.empty())
+        viewer::sky_box_face_paths(options.sky_box);  // a missing face before anything is built
 
     // The window first: without a display there is no point in building the simulation.
     viewer::Window window({.width = width,
@@ -82,15 +87,20 @@ void view(const ViewOptions& options) {
     std::function<std::uint64_t()> steps;
     const std::string fallback =
         loaded.simulator == "sph" ? sph::SphOptions{}.broadphase : dem::DemOptions{}.broadphase;
-    const auto method =
-        options.broadphase.value_or(loaded.run.broadphase.method.value_or(fallback));
-    const auto rebuild =
-        with_overrides(default_rebuild_policy(method), loaded.run.broadphase.rebuild);
-    const auto program = options.program.value_or(loaded.run.program.value_or("fast"));
+    // The command line overrides the scene's "run.broadphase", which overrides the defaults.
+    const auto broadphase = choose_broadphase(options, loaded, fallback);
+    const std::string program =
+        loaded.simulator == "sph"
+            ? choose_sph_program(options, loaded)
+            : choose_dem_program(options, loaded, loaded.data_sets, broadphase.rebuild);
+    std::cerr << "simulation: " << (loaded.simulator == "sph" ? "SPH" : "DEM") << ", program "
+              << program << ", neighbour search " << broadphase.method << " (rebuild "
+              << rebuild_rule_name(broadphase.rebuild.rule) << ", offset "
+              << broadphase.rebuild.offset_fraction << " r_max)\n";
     if (loaded.simulator == "sph") {
         sph::SphOptions sph_options;
-        sph_options.broadphase = method;
-        sph_options.rebuild = rebuild;
+        sph_options.broadphase = broadphase.method;
+        sph_options.rebuild = broadphase.rebuild;
         sph_options.program = program;
         auto sph =
             std::make_unique<sph::SphSimulator>(context, std::move(loaded.data_sets), sph_options);
@@ -98,8 +108,8 @@ void view(const ViewOptions& options) {
         simulation = std::move(sph);
     } else {
         dem::DemOptions dem_options;
-        dem_options.broadphase = method;
-        dem_options.rebuild = rebuild;
+        dem_options.broadphase = broadphase.method;
+        dem_options.rebuild = broadphase.rebuild;
         dem_options.program = program;
         auto dem =
             std::make_unique<dem::DemSimulator>(context, std::move(loaded.data_sets), dem_options);
@@ -146,7 +156,7 @@ void add_view_command(CLI::App& app) {
     command->add_option("--size", options->size, "Image size WIDTHxHEIGHT (default 1280x720)");
     command->add_option("--effects", options->effects,
                         "all, none, or a list of shadows,environment,texture,planes,overlay,"
-                        "ssao,halo (default: all but ssao)");
+                        "ssao,halo,fluid (default: all but ssao)");
     command->add_option("--stereo", options->stereo,
                         "Stereo: off, side-by-side, top-bottom, anaglyph");
     command->add_option("-d,--device", options->device, "OpenCL device for the simulation");
@@ -154,12 +164,10 @@ void add_view_command(CLI::App& app) {
                         "Colour by this attribute (magnitude for vectors), e.g. velocity");
     command->add_option("--colour-min", options->colour_min, "Value shown blue (default 0)");
     command->add_option("--colour-max", options->colour_max, "Value shown red (default 1)");
-    command
-        ->add_option("--program", options->program,
-                     "Step program: DEM fast, thesis, fused; SPH fast, readable")
-        ->check(CLI::IsMember({"thesis", "fused", "fast", "readable"}));
-    command->add_option("--broadphase", options->broadphase,
-                        "Neighbour search method: " + broadphase_name_list());
+    command->add_option("--sky-box", options->sky_box,
+                        "Directory of six sky box faces px, nx, py, ny, pz, nz (or right, left, "
+                        "top, bottom, front, back) .png/.jpg; default: the built-in sky");
+    add_simulation_options(*command, *options);
     command->add_flag("--paused", options->paused, "Start with the simulation paused");
     command->callback([options] { view(*options); });
 }

@@ -86,3 +86,10 @@ add_test(NAME cli.run_labsphere_example
          COMMAND viper run ${PROJECT_SOURCE_DIR}/docs/examples/labsphere.json --steps 50)
 set_tests_properties(cli.run_labsphere_example PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "19 wedges, 2 sinks.*summary after step 50.*captured in sinks +0 0 \\(of 3 spheres\\)")
+# A LabSphere scene without "run.program" runs the thesis program (the fast one has no
+# LabSphere steps); `viper view` chooses the same way (tests/viewer).
+add_test(NAME cli.run_labsphere_scene_gets_the_thesis_program
+         COMMAND viper run ${CMAKE_CURRENT_SOURCE_DIR}/data/small_labsphere_scene.json --steps 50)
+set_tests_properties(cli.run_labsphere_scene_gets_the_thesis_program PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "running the thesis program.*summary after step 50.*captured in sinks +0 \\(of 3 spheres\\)")

@@ -34,3 +34,33 @@ add_test(NAME viewer.cli_headless_sph_screenshot
 set_tests_properties(viewer.cli_headless_sph_screenshot PROPERTIES
   ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "768 fluid.*viewer: 3 frames.*view: [0-9]+ steps simulated, screenshot")
+# `viper view` chooses the program and the neighbour search as `viper run` does
+# (libcompute/cli/run_support.hpp): the LabSphere example runs its scene's thesis program, a
+# LabSphere scene without "run.program" gets the thesis program (the fast one has no LabSphere
+# steps), and run's broad-phase options override the scene's.
+add_test(NAME viewer.cli_labsphere_example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh $<TARGET_FILE:viper> view
+                 ${PROJECT_SOURCE_DIR}/docs/examples/labsphere.json --frames 2 --size 160x90)
+set_tests_properties(viewer.cli_labsphere_example PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "simulation: DEM, program thesis.*viewer: 2 frames")
+add_test(NAME viewer.cli_labsphere_scene_gets_the_thesis_program
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh $<TARGET_FILE:viper> view
+                 ${PROJECT_SOURCE_DIR}/tests/cli/data/small_labsphere_scene.json --frames 2
+                 --size 160x90)
+set_tests_properties(viewer.cli_labsphere_scene_gets_the_thesis_program PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "running the thesis program.*simulation: DEM, program thesis.*viewer: 2 frames")
+add_test(NAME viewer.cli_broadphase_options_override_the_scene
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh $<TARGET_FILE:viper> view
+                 ${PROJECT_SOURCE_DIR}/tests/cli/data/small_scene.json --frames 2 --size 160x90
+                 --broadphase compound --rebuild fixed_skip --offset 0.3 --max-speed 5)
+set_tests_properties(viewer.cli_broadphase_options_override_the_scene PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "neighbour search compound \\(rebuild fixed_skip, offset 0.3 r_max\\).*viewer: 2 frames")
+# A sky box directory without the faces is refused naming the face and the files looked for.
+add_test(NAME viewer.cli_sky_box_without_faces_is_named
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh $<TARGET_FILE:viper> view --frames 1
+                 --sky-box ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(viewer.cli_sky_box_without_faces_is_named PROPERTIES
+  PASS_REGULAR_EXPRESSION "no image for the \\+x face \\(px\\); looked for px.png, px.jpg")

@@ -85,6 +85,10 @@ void Program::set(const char* name, const glm::vec2& value) {
 void Program::set(const char* name, const glm::vec3& value) {
     glUniform3fv(location(name), 1, glm::value_ptr(value));
 }
+
+void Program::set(const char* name, const glm::ivec3& value) {
+    glUniform3i(location(name), value.x, value.y, value.z);
+}
 void Program::set(const char* name, const glm::mat4& value) {
     glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(value));
 }

@@ -34,6 +34,7 @@ class Program {
     void set(const char* name, float value);
     void set(const char* name, const glm::vec2& value);
     void set(const char* name, const glm::vec3& value);
+    void set(const char* name, const glm::ivec3& value);
     void set(const char* name, const glm::mat4& value);
     void set(const char* name, const glm::vec3* values, int count);
     void set(const char* name, const glm::mat4* values, int count);

@@ -1,8 +1,7 @@
 // shading.glsl — lighting shared by the deferred lighting pass and the transparent planes:
 // ambient + two directional lights (Blinn–Phong), shadow maps with 3×3 percentage-closer
-// filtering (thesis §4.2, Reeves et al. 1987), and environment mapping of a procedural sky, the
-// same sky the sky box shows (thesis §4.2; a function instead of a cube texture, so nothing has
-// to be loaded).
+// filtering (thesis §4.2, Reeves et al. 1987), and environment mapping of the sky box, the same
+// sky the background shows (thesis §4.2): a cube map, built-in or loaded (viewer/sky_box.hpp).
 uniform int light_count;
 uniform vec3 light_direction[2];  // unit direction the light travels
 uniform vec3 light_colour[2];
@@ -14,14 +13,15 @@ uniform bool shadows_enabled;
 uniform bool environment_enabled;
 uniform vec3 eye_position;
 uniform float ambient;
+uniform samplerCube sky_box;  // on texture unit 8 (Renderer)
+uniform bool sky_sun;         // the built-in sky: add the sun of light 0 (it may turn at run time)
 
+// The sky seen along a world direction. Sky box packs are made for the left-handed cube map
+// convention, the world is right-handed: sampling (x, y, -z) puts their "front" (+z) ahead of
+// the default camera (world -z) and shows every face unmirrored (viewer/sky_box.hpp).
 vec3 sky(vec3 direction) {
-    const vec3 zenith = vec3(0.22, 0.42, 0.80);
-    const vec3 horizon = vec3(0.78, 0.85, 0.94);
-    const vec3 ground = vec3(0.32, 0.30, 0.28);
-    float h = direction.y;
-    vec3 colour = h >= 0.0 ? mix(horizon, zenith, pow(h, 0.6)) : mix(horizon, ground, pow(-h, 0.4));
-    if (light_count > 0)
+    vec3 colour = texture(sky_box, vec3(direction.xy, -direction.z)).rgb;
+    if (sky_sun && light_count > 0)
         colour += light_colour[0] * pow(max(dot(direction, -light_direction[0]), 0.0), 600.0);
     return colour;
 }

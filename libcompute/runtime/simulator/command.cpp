@@ -73,9 +73,11 @@ std::string describe(const Command& command) {
                 return "AddObjects " + object_count(c.count) + " to " + c.group;
             } else if constexpr (std::is_same_v<T, commands::RemoveObjects>) {
                 return "RemoveObjects " + object_count(c.indices.size()) + " from " + c.group;
-            } else {
-                static_assert(std::is_same_v<T, commands::Custom>);
+            } else if constexpr (std::is_same_v<T, commands::Custom>) {
                 return "Custom " + (c.description.empty() ? "(no description)" : c.description);
+            } else {
+                static_assert(std::is_same_v<T, commands::Read>);
+                return "Read " + (c.description.empty() ? "(no description)" : c.description);
             }
         },
         command);

@@ -87,14 +87,23 @@ struct Custom {
     std::string description;  // for logs and error messages
     std::function<void(Simulator&)> apply;
 };
+// Application work that only reads (the viewer's snapshots): it sees the simulator const. A
+// batch of Read and lifecycle commands only copies the device state to the host
+// (Simulator::before_commands) and uploads nothing (no after_commands), so the device state goes
+// on as if nothing happened: no neighbour-list rebuild, no re-sort (DEM, SPH).
+struct Read {
+    std::string description;  // for logs and error messages
+    std::function<void(const Simulator&)> apply;
+};
 
 }  // namespace commands
 
-using Command = std::variant<commands::Start, commands::Pause, commands::Step, commands::Stop,
-                             commands::ProgramSequence, commands::Reset, commands::SwitchDataSet,
-                             commands::SetParameter, commands::ModifyParameter,
-                             commands::ModifyAttribute, commands::SetAttributeElement,
-                             commands::AddObjects, commands::RemoveObjects, commands::Custom>;
+using Command =
+    std::variant<commands::Start, commands::Pause, commands::Step, commands::Stop,
+                 commands::ProgramSequence, commands::Reset, commands::SwitchDataSet,
+                 commands::SetParameter, commands::ModifyParameter, commands::ModifyAttribute,
+                 commands::SetAttributeElement, commands::AddObjects, commands::RemoveObjects,
+                 commands::Custom, commands::Read>;
 
 // One line for logs and error messages: "Step 10", "ModifyParameter time_step *= 2",
 // "ModifyAttribute spheres.velocity.x += 1 on 3 objects".

@@ -40,6 +40,21 @@ void call_hook(const std::string& what, Function&& function) {
     }
 }
 
+// Reads and lifecycle commands change no data: a batch of only those needs no after_commands
+// (nothing to upload; the simulator's device state stays valid).
+bool may_change_data(const std::vector<Command>& batch) {
+    for (const Command& command : batch) {
+        if (!std::holds_alternative<commands::Read>(command) &&
+            !std::holds_alternative<commands::Start>(command) &&
+            !std::holds_alternative<commands::Pause>(command) &&
+            !std::holds_alternative<commands::Step>(command) &&
+            !std::holds_alternative<commands::Stop>(command)) {
+            return true;
+        }
+    }
+    return false;
+}
+
 std::chrono::steady_clock::time_point deadline_after(std::chrono::nanoseconds timeout) {
     const auto now = std::chrono::steady_clock::now();
     if (timeout > std::chrono::steady_clock::time_point::max() - now) {
@@ -125,6 +140,14 @@ struct Simulator::Applier {
                 throw Error("the command has no function");
             }
             custom.apply(simulator);
+        });
+    }
+    void operator()(const commands::Read& read) {
+        attempt([&] {
+            if (!read.apply) {
+                throw Error("the command has no function");
+            }
+            read.apply(std::as_const(simulator));
         });
     }
 
@@ -253,7 +276,9 @@ void Simulator::process_commands() {
     for (const Command& command : batch) {
         std::visit(Applier{*this, command}, command);
     }
-    call_hook("after_commands", [&] { after_commands(); });
+    if (may_change_data(batch)) {
+        call_hook("after_commands", [&] { after_commands(); });
+    }
 }
 
 // ---- the main loop (thesis §3.1) ---------------------------------------------------------------

@@ -32,8 +32,8 @@
 // stop(), the wait functions and rethrow_if_failed(). A command that cannot be applied (unknown
 // group, attribute, parameter, data set or step; index out of range; wrong value type) is not:
 // it changes nothing, is recorded as a CommandError (command_errors(), the error handler) and
-// the simulator goes on, so a typo in a steering command does not end a long run. A Custom
-// command that throws is reported the same way (what it changed before throwing stays). The
+// the simulator goes on, so a typo in a steering command does not end a long run. A Custom or
+// Read command that throws is reported the same way (what it changed before throwing stays). The
 // commands drained together with a fatal failure are dropped.
 //
 // Threads. submit(), the state queries and the wait functions may be called from any thread.
@@ -133,7 +133,9 @@ class Simulator {
     // Before every iteration and before the thread sleeps or exits: wait for queued device work.
     virtual void finish_device_work() {}
     // Around every batch of commands (only when there is one): before, e.g. to copy device data
-    // to the host so commands act on current values; after, e.g. to upload what they changed.
+    // to the host so commands act on current values; after, e.g. to upload what they changed —
+    // not called when the batch holds only Read and lifecycle commands (Start, Pause, Step,
+    // Stop), which change no data.
     virtual void before_commands() {}
     virtual void after_commands() {}
     // After AddObjects/RemoveObjects changed a group of the active data set (resize buffers).

@@ -225,5 +225,55 @@ TEST(DemSimulator, SpheresLeavingTheDomainAreCountedNotDropped) {
     EXPECT_EQ(simulator.data_sets().active().group(kSpheres).size(), 2u);
 }
 
+// A read-only command (commands::Read, the viewer's snapshot) every step: the simulator copies its
+// state to the host and uploads nothing, so the run continues on its device state — the same bits
+// as a run without the reads and no extra neighbour-list build — and the read sees that state.
+// An ordinary Custom may change the data: after it the lists are built again (the thesis program
+// invalidates its rebuild schedule, the fast one enters again from the data model).
+TEST(DemSimulator, ReadCommandsLeaveTheRunAsItWas) {
+    constexpr int kSteps = 300;  // up to 0.15 of travel: a few rebuilds (see above)
+    enum class Commands { None, Read, Custom };
+    struct Run {
+        std::vector<std::byte> position, velocity, angular_velocity, read_position;
+        std::uint64_t builds = 0;
+    };
+    for (const char* program : {"thesis", "fast"}) {
+        const auto run = [program](Commands commands) {
+            DemOptions options;
+            options.program = program;
+            DemSimulator simulator(testing::test_context(), random_box(512, 8.0, 5), options);
+            Run result;
+            const auto read = [&result](const Simulator& s) {
+                const auto& a = s.data_sets().active().group(kSpheres).attribute("position");
+                result.read_position.assign(a.bytes(), a.bytes() + a.byte_size());
+            };
+            for (int step = 0; step < kSteps; ++step) {
+                if (commands == Commands::Read)
+                    simulator.submit(commands::Read{"snapshot", read});
+                else if (commands == Commands::Custom)
+                    simulator.submit(commands::Custom{"no-op", [](Simulator&) {}});
+                simulator.run_iterations(1);
+            }
+            simulator.submit(commands::Read{"last snapshot", read});
+            simulator.run_iterations(0);
+            result.builds = simulator.neighbour_builds();
+            simulator.copy_to_host();
+            result.position = attribute_bytes(simulator, "position");
+            result.velocity = attribute_bytes(simulator, "velocity");
+            result.angular_velocity = attribute_bytes(simulator, "angular_velocity");
+            return result;
+        };
+        const Run none = run(Commands::None), read = run(Commands::Read);
+        EXPECT_TRUE(read.position == none.position) << program;
+        EXPECT_TRUE(read.velocity == none.velocity) << program;
+        EXPECT_TRUE(read.angular_velocity == none.angular_velocity) << program;
+        EXPECT_TRUE(read.read_position == none.position) << program << ": the read saw the state";
+        EXPECT_EQ(read.builds, none.builds) << program;
+        EXPECT_GT(none.builds, 1u) << program << ": lists rebuilt as spheres move";
+        EXPECT_LT(none.builds, kSteps / 2) << program << ": the skin spares most builds";
+        EXPECT_GE(run(Commands::Custom).builds, std::uint64_t{kSteps}) << program;
+    }
+}
+
 }  // namespace
 }  // namespace viper::dem

@@ -324,5 +324,51 @@ TEST(SphSimulator, RefusesParticlesWhoseRadiusIsNotHalfTheSmoothingLength) {
     EXPECT_THROW(SphSimulator(testing::test_context(), std::move(sets)), Error);
 }
 
+// A read-only command (commands::Read, the viewer's snapshot) every step: the state goes to the
+// host and nothing comes back, so both programs go on from their device state — the same bits as
+// a run without the reads, no extra neighbour build (readable) or cell sort (fast). An ordinary
+// Custom may change the data: the readable program builds its lists again, the fast one enters
+// (and sorts) again.
+TEST(SphSimulator, ReadCommandsLeaveTheRunAsItWas) {
+    constexpr int kSteps = 30;
+    enum class Commands { None, Read, Custom };
+    struct Run {
+        std::vector<Float3> state;
+        std::uint64_t searches = 0;  // neighbour builds (readable) or cell sorts (fast)
+    };
+    for (const char* name : {"readable", "fast"}) {
+        const auto run = [name](Commands commands) {
+            SphSimulator simulator(testing::test_context(),
+                                   small_dam_break(EquationOfState::Tait, 0, 0.1), program(name));
+            for (int step = 0; step < kSteps; ++step) {
+                if (commands == Commands::Read)
+                    simulator.submit(commands::Read{"snapshot", [](const Simulator&) {}});
+                else if (commands == Commands::Custom)
+                    simulator.submit(commands::Custom{"no-op", [](Simulator&) {}});
+                simulator.run_iterations(1);
+            }
+            Run result;
+            const auto* fast = simulator.fast_step_driver();
+            result.searches = fast ? fast->statistics().sorts : simulator.neighbour_builds();
+            simulator.copy_to_host();
+            const auto& fluid = simulator.data_sets().active().group(kFluid);
+            for (std::size_t i = 0; i < fluid.size(); ++i) {
+                result.state.push_back(fluid.attribute("position").at<Float3>(i));
+                result.state.push_back(fluid.attribute("velocity").at<Float3>(i));
+            }
+            return result;
+        };
+        const Run none = run(Commands::None), read = run(Commands::Read);
+        ASSERT_EQ(read.state.size(), none.state.size());
+        for (std::size_t k = 0; k < none.state.size(); ++k) {
+            const auto a = read.state[k], b = none.state[k];
+            ASSERT_TRUE(a.x == b.x && a.y == b.y && a.z == b.z) << name << ", entry " << k;
+        }
+        EXPECT_EQ(read.searches, none.searches) << name;
+        EXPECT_LT(none.searches, std::uint64_t{kSteps}) << name;
+        EXPECT_GE(run(Commands::Custom).searches, std::uint64_t{kSteps}) << name;
+    }
+}
+
 }  // namespace
 }  // namespace viper::sph

@@ -1,0 +1,32 @@
+#include "viewer/detail/gl_textures.hpp"
+
+#include <cstdio>
+#include <string>
+
+#include "libcompute/runtime/error.hpp"
+
+namespace viper::viewer::detail {
+
+GLuint make_texture(GLenum internal_format, int width, int height, GLenum format, GLenum type) {
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), width, height, 0, format, type, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return texture;
+}
+
+void check_framebuffer(const char* what) {
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        char hex[16];
+        std::snprintf(hex, sizeof hex, "%04x", status);
+        throw Error(std::string("the ") + what + " framebuffer is incomplete (status 0x" + hex +
+                    ")");
+    }
+}
+
+}  // namespace viper::viewer::detail
