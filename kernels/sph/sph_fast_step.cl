@@ -44,40 +44,7 @@
 #ifndef VW
 #define VW 16
 #endif
-
-#if VW == 16
-typedef float16 vfloat;
-typedef int16 vint;
-typedef uint16 vuint;
-#define VLOAD vload16
-#define VSTORE vstore16
-#define as_vfloat as_float16
-#define as_vint as_int16
-#define LANE_IDS ((vuint)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
-inline int any_lane(vint c) {
-    const int8 a = c.lo | c.hi;
-    const int4 b = a.lo | a.hi;
-    const int2 d = b.lo | b.hi;
-    return (d.x | d.y) < 0;
-}
-#elif VW == 8
-typedef float8 vfloat;
-typedef int8 vint;
-typedef uint8 vuint;
-#define VLOAD vload8
-#define VSTORE vstore8
-#define as_vfloat as_float8
-#define as_vint as_int8
-#define LANE_IDS ((vuint)(0, 1, 2, 3, 4, 5, 6, 7))
-inline int any_lane(vint c) {
-    const int4 b = c.lo | c.hi;
-    const int2 d = b.lo | b.hi;
-    return (d.x | d.y) < 0;
-}
-#else
-#error "VW must be 8 or 16"
-#endif
-/* any_lane(c) is any(c) as a reduction over halves: PoCL compiles its any() lane by lane. */
+#include "common/lanes.h"
 
 /* The SoA arrays; AT() gives element i of array a (pitch: the particle count rounded up to VW).
  * state (ping-pong): position high and low parts, velocity (half step). */

@@ -99,14 +99,9 @@ void run(const RunOptions& options) {
     dem_options.broadphase = broadphase.method;
     dem_options.rebuild = broadphase.rebuild;
     dem_options.program = choose_dem_program(options, loaded, data_sets, broadphase.rebuild);
-    output::CheckpointMeta resumed;
-    if (!options.restart.empty()) {
-        auto checkpoint = output::load_checkpoint(options.restart);
-        data_sets = std::move(checkpoint.data_sets);
-        resumed = checkpoint.meta;
+    const output::CheckpointMeta resumed = restart_from_checkpoint(options, data_sets, "dem");
+    if (!options.restart.empty())
         dem_options.prime_forces = false;  // the checkpoint holds the forces (docs/dem.md)
-        std::cerr << "restarting from " << options.restart << " at step " << resumed.step << "\n";
-    }
 
     ComputeContext context({.device = options.device, .profiling = false});
     std::cerr << "device: " << context.device().name << " (" << context.device().platform_name
@@ -169,6 +164,22 @@ std::string choose_sph_program(const SimulationChoices& options, const scene::Sc
         throw Error("--program " + program +
                     ": an SPH scene runs the 'readable' or the 'fast' program");
     return program;
+}
+
+output::CheckpointMeta restart_from_checkpoint(const RunOptions& options, DataSets& data_sets,
+                                               const std::string& simulator) {
+    if (options.restart.empty())
+        return {};
+    auto checkpoint = output::load_checkpoint(options.restart);
+    const auto record = checkpoint.meta.values.find("simulator");
+    const std::string written_by = record == checkpoint.meta.values.end() ? "dem" : record->second;
+    if (written_by != simulator)
+        throw Error("--restart " + options.restart + ": a checkpoint of a '" + written_by +
+                    "' run, not of this '" + simulator + "' scene");
+    data_sets = std::move(checkpoint.data_sets);
+    std::cerr << "restarting from " << options.restart << " at step " << checkpoint.meta.step
+              << "\n";
+    return checkpoint.meta;
 }
 
 void add_simulation_options(CLI::App& command, SimulationChoices& choices) {

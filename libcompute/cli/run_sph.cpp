@@ -95,17 +95,9 @@ void run_sph(const RunOptions& options, scene::Scene loaded) {
     sph_options.broadphase = broadphase.method;
     sph_options.rebuild = broadphase.rebuild;
     sph_options.program = choose_sph_program(options, loaded);
-    output::CheckpointMeta resumed;
-    if (!options.restart.empty()) {
-        auto checkpoint = output::load_checkpoint(options.restart);
-        const auto simulator = checkpoint.meta.values.find("simulator");
-        if (simulator == checkpoint.meta.values.end() || simulator->second != "sph")
-            throw Error("--restart " + options.restart + ": not a checkpoint of an SPH run");
-        data_sets = std::move(checkpoint.data_sets);
-        resumed = checkpoint.meta;
+    const output::CheckpointMeta resumed = restart_from_checkpoint(options, data_sets, "sph");
+    if (!options.restart.empty())
         sph_options.prime_forces = false;  // the checkpoint holds ρ, p and F
-        std::cerr << "restarting from " << options.restart << " at step " << resumed.step << "\n";
-    }
     if (!options.quiet)
         print_fluid(data_sets.active());
 

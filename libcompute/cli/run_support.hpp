@@ -135,6 +135,12 @@ std::string choose_dem_program(const SimulationChoices& options, const scene::Sc
 // that is not an SPH program.
 std::string choose_sph_program(const SimulationChoices& options, const scene::Scene& scene);
 
+// With --restart: replaces `data_sets` by the checkpoint's and returns its step, time and
+// records; Error when the checkpoint was written by another simulator's run ("dem", "sph";
+// checkpoints from before the record count as DEM). Without: the data sets stay, step 0.
+output::CheckpointMeta restart_from_checkpoint(const RunOptions& options, DataSets& data_sets,
+                                               const std::string& simulator);
+
 // The outputs the command line and the scene's "run" section ask for (the command line wins);
 // frames of `group`. `writer` owns the frame writer that outputs.writer points to.
 struct ChosenOutputs {

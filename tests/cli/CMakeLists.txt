@@ -80,6 +80,16 @@ add_test(NAME cli.run_sph_restart_bit_identically
 set_tests_properties(cli.run_sph_restart_bit_identically PROPERTIES
   ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}")
 
+# A checkpoint restarts only runs of the simulator that wrote it.
+add_test(NAME cli.run_restart_refuses_another_simulators_checkpoint
+         COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper>
+                 -DDEM_SCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/small_scene.json
+                 -DSPH_SCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/small_sph_scene.json
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/restart-other
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/restart_other_simulator.cmake)
+set_tests_properties(cli.run_restart_refuses_another_simulators_checkpoint PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}")
+
 # The LabSphere example (docs/labsphere.md) runs (its scene asks for the thesis program) and
 # reports the sinks' captured counts.
 add_test(NAME cli.run_labsphere_example
