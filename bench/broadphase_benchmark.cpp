@@ -19,6 +19,7 @@
 #include <random>
 #include <string>
 
+#include "bench_loop.hpp"
 #include "bench_scenes.hpp"
 #include "broadphase/broadphase.hpp"
 #include "broadphase/rebuild_policy.hpp"
@@ -98,22 +99,12 @@ void dem_step(benchmark::State& state, const std::string& method, std::size_t n,
     dem::DemOptions options;
     options.broadphase = method;
     dem::DemSimulator simulator(context(), lattice_scene(n, spacing, speed), options);
-    simulator.run_iterations(20);  // warm-up: JIT per local size, first neighbour lists
-    context().finish();
-    context().kernels().reset_timings();
+    warm_up(simulator, context());
     const auto builds_before = simulator.neighbour_builds();
-    std::uint64_t steps = 0;
-    for (auto _ : state) {
-        simulator.run_iterations(10);
-        context().finish();
-        steps += 10;
-    }
-    state.counters["particle_steps_per_second"] =
-        benchmark::Counter(double(steps) * double(n), benchmark::Counter::kIsRate);
+    const std::uint64_t steps = timed_steps(state, simulator, context());
+    report_step_rates(state, context(), steps, n);
     state.counters["builds_per_step"] =
         double(simulator.neighbour_builds() - builds_before) / double(steps);
-    for (const auto& timing : context().kernels().timings())
-        state.counters["ms_per_step_" + timing.kernel] = timing.total_ms / double(steps);
 }
 
 void register_all() {

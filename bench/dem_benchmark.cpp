@@ -12,6 +12,7 @@
 // Counters: particle_steps_per_second, and ms_per_step_<kernel> from profiling events.
 #include <benchmark/benchmark.h>
 
+#include "bench_loop.hpp"
 #include "bench_scenes.hpp"
 #include "libcompute/runtime/opencl/kernel_manager.hpp"
 #include "libcompute/simulators/dem/dem_simulator.hpp"
@@ -31,20 +32,9 @@ void run(benchmark::State& state, double spacing, double speed, const char* prog
     DemOptions options;
     options.program = program;
     DemSimulator simulator(context, bench::lattice_scene(n, spacing, speed), options);
-    simulator.run_iterations(20);  // warm-up: JIT per local size, first neighbour lists
-    context.finish();
-    context.kernels().reset_timings();
-    std::uint64_t steps = 0;
-    for (auto _ : state) {
-        simulator.run_iterations(10);
-        context.finish();
-        steps += 10;
-    }
-    const double particle_steps = double(steps) * double(n);
-    state.counters["particle_steps_per_second"] =
-        benchmark::Counter(particle_steps, benchmark::Counter::kIsRate);
-    for (const auto& timing : context.kernels().timings())
-        state.counters["ms_per_step_" + timing.kernel] = timing.total_ms / double(steps);
+    bench::warm_up(simulator, context);
+    const std::uint64_t steps = bench::timed_steps(state, simulator, context);
+    bench::report_step_rates(state, context, steps, n);
     if (const auto* fast = simulator.fast_step_driver()) {
         // Share of groups whose neighbours are vector loads (spheres in spatial order).
         const auto groups = fast->group_counts();

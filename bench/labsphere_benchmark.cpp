@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bench_loop.hpp"
 #include "bench_scenes.hpp"
 #include "libcompute/runtime/opencl/kernel_manager.hpp"
 #include "libcompute/simulators/dem/dem_simulator.hpp"
@@ -57,20 +58,9 @@ void run(benchmark::State& state, Case which) {
         });
         simulator.control_sequence().program(steps);
     }
-    simulator.run_iterations(20);  // warm-up: JIT per local size, first neighbour lists
-    context.finish();
-    context.kernels().reset_timings();
-    std::uint64_t steps = 0;
-    for (auto _ : state) {
-        simulator.run_iterations(10);
-        context.finish();
-        steps += 10;
-    }
-    state.counters["particle_steps_per_second"] =
-        benchmark::Counter(double(steps) * double(n), benchmark::Counter::kIsRate);
-    for (const auto& timing : context.kernels().timings())
-        if (timing.kernel.rfind("labsphere", 0) == 0)
-            state.counters["ms_per_step_" + timing.kernel] = timing.total_ms / double(steps);
+    bench::warm_up(simulator, context);
+    const std::uint64_t steps = bench::timed_steps(state, simulator, context);
+    bench::report_step_rates(state, context, steps, n, "labsphere");
 }
 
 void plain_before(benchmark::State& state) {

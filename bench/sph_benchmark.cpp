@@ -21,6 +21,7 @@
 #include <span>
 #include <vector>
 
+#include "bench_loop.hpp"
 #include "libcompute/runtime/data/data_set.hpp"
 #include "libcompute/runtime/opencl/buffer_manager.hpp"
 #include "libcompute/runtime/opencl/kernel_manager.hpp"
@@ -102,13 +103,10 @@ double cpu_seconds() {
 // its cores (PoCL runs one work-group per core at a time and sleeps between launches).
 void report(benchmark::State& state, ComputeContext& context, std::uint64_t steps, std::size_t n,
             double cpu) {
-    state.counters["particle_steps_per_second"] =
-        benchmark::Counter(double(steps) * double(n), benchmark::Counter::kIsRate);
+    bench::report_step_rates(state, context, steps, n);
     const double cores = std::max(1u, std::thread::hardware_concurrency());
     state.counters["cpu_particle_steps_per_second"] = double(steps) * double(n) / (cpu / cores);
     state.counters["particles"] = double(n);
-    for (const auto& timing : context.kernels().timings())
-        state.counters["ms_per_step_" + timing.kernel] = timing.total_ms / double(steps);
     // The fastest launch of each kernel: the machine is shared, and the minimum is the figure
     // least disturbed by other work (a kernel runs once per step, apart from the sort's).
     for (const auto& timing : context.kernels().timings())
@@ -151,16 +149,9 @@ void dam_break_readable(benchmark::State& state) {
     DataSets sets;
     const auto n = build_dam_break(sets.add("dam break"), dam_break_spec(int(state.range(0))));
     SphSimulator simulator(context, std::move(sets));
-    simulator.run_iterations(20);
-    context.finish();
-    context.kernels().reset_timings();
-    std::uint64_t steps = 0;
+    bench::warm_up(simulator, context);
     const double cpu_start = cpu_seconds();
-    for (auto _ : state) {
-        simulator.run_iterations(kStepsPerIteration);
-        context.finish();
-        steps += kStepsPerIteration;
-    }
+    const std::uint64_t steps = bench::timed_steps(state, simulator, context, kStepsPerIteration);
     report(state, context, steps, n, cpu_seconds() - cpu_start);
     state.counters["max_neighbours"] = simulator.broadphase().stats().max_neighbours;
     state.counters["neighbour_builds"] = double(simulator.neighbour_builds());

@@ -20,54 +20,50 @@ constexpr int kSliceGranularity = 32;
 // 0.4 h thick (2h/0.4h + 1 = 6 slices at most).
 constexpr float kMinSliceFraction = 0.4f;
 
-// The view-depth range [near, far] covering the support spheres of the particles in `fluids`,
-// from the 8 corners of their bounds (O(groups), not O(N)), cut at the camera's near plane.
-struct DepthRange {
+// Where the support spheres of `fluids` lie in the view, from the 8 corners of each group's
+// bounds (O(groups), not O(N)): the view-depth range [near, far] of the corners ± h, cut at the
+// camera's near plane, and the pixel rectangle [x0, x1) × [y0, y1) the corners widened by h
+// project into (the whole image when one is behind the camera).
+struct FluidExtent {
     float near = 0.f, far = 0.f;
-};
-// The pixel rectangle [x0, x1) × [y0, y1) the support spheres of `fluids` project into (the 8
-// corners of their bounds, widened by h), the whole image when a corner is behind the camera.
-struct PixelRectangle {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
-PixelRectangle fluid_rectangle(const std::vector<FluidParticles>& fluids, const FluidCamera& camera,
-                               int width, int height) {
+FluidExtent fluid_extent(const std::vector<FluidParticles>& fluids, const FluidCamera& camera,
+                         int width, int height) {
+    FluidExtent extent{std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()};
     glm::vec2 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    bool behind = false;
+    const glm::mat4 clip_from_world = camera.projection * camera.view;
     for (const auto& fluid : fluids) {
-        const glm::vec3 margin(fluid.smoothing_length);
+        const float h = fluid.smoothing_length;
         for (int i = 0; i < 8; ++i) {
-            const glm::vec3 corner{(i & 1) ? fluid.hi.x + margin.x : fluid.lo.x - margin.x,
-                                   (i & 2) ? fluid.hi.y + margin.y : fluid.lo.y - margin.y,
-                                   (i & 4) ? fluid.hi.z + margin.z : fluid.lo.z - margin.z};
-            const glm::vec4 clip = camera.projection * camera.view * glm::vec4(corner, 1.f);
-            if (clip.w <= camera.near_plane)
-                return {0, 0, width, height};
-            const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-            lo = glm::min(lo, ndc);
-            hi = glm::max(hi, ndc);
-        }
-    }
-    const auto pixel = [](float ndc, int size) {
-        return std::clamp(int(std::floor((ndc * 0.5f + 0.5f) * float(size))), 0, size);
-    };
-    return {pixel(lo.x, width), pixel(lo.y, height), std::min(width, pixel(hi.x, width) + 1),
-            std::min(height, pixel(hi.y, height) + 1)};
-}
-
-DepthRange fluid_depth_range(const std::vector<FluidParticles>& fluids, const FluidCamera& camera) {
-    DepthRange range{std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()};
-    for (const auto& fluid : fluids) {
-        for (int i = 0; i < 8; ++i) {
+            const glm::vec3 side{(i & 1) ? 1.f : -1.f, (i & 2) ? 1.f : -1.f, (i & 4) ? 1.f : -1.f};
             const glm::vec3 corner{(i & 1) ? fluid.hi.x : fluid.lo.x,
                                    (i & 2) ? fluid.hi.y : fluid.lo.y,
                                    (i & 4) ? fluid.hi.z : fluid.lo.z};
             const float depth = -(camera.view * glm::vec4(corner, 1.f)).z;
-            range.near = std::min(range.near, depth - fluid.smoothing_length);
-            range.far = std::max(range.far, depth + fluid.smoothing_length);
+            extent.near = std::min(extent.near, depth - h);
+            extent.far = std::max(extent.far, depth + h);
+            const glm::vec4 clip = clip_from_world * glm::vec4(corner + h * side, 1.f);
+            behind = behind || clip.w <= camera.near_plane;
+            lo = glm::min(lo, glm::vec2(clip) / clip.w);
+            hi = glm::max(hi, glm::vec2(clip) / clip.w);
         }
     }
-    range.near = std::max(range.near, camera.near_plane);
-    return range;
+    extent.near = std::max(extent.near, camera.near_plane);
+    if (behind) {
+        extent.x1 = width;
+        extent.y1 = height;
+        return extent;
+    }
+    const auto pixel = [](float ndc, int size) {
+        return std::clamp(int(std::floor((ndc * 0.5f + 0.5f) * float(size))), 0, size);
+    };
+    extent.x0 = pixel(lo.x, width);
+    extent.y0 = pixel(lo.y, height);
+    extent.x1 = std::min(width, pixel(hi.x, width) + 1);
+    extent.y1 = std::min(height, pixel(hi.y, height) + 1);
+    return extent;
 }
 
 }  // namespace
@@ -156,24 +152,24 @@ void FluidRenderer::render(const std::vector<FluidParticles>& fluids, const Flui
     float h_min = std::numeric_limits<float>::max();
     for (const auto& fluid : fluids)
         h_min = std::min(h_min, fluid.smoothing_length);
-    const DepthRange depth = fluid_depth_range(fluids, camera);
-    if (fluids.empty() || !(depth.far > depth.near) || !(h_min > 0.f))
+    const FluidExtent extent = fluid_extent(fluids, camera, targets.width, targets.height);
+    if (fluids.empty() || !(extent.far > extent.near) || !(h_min > 0.f))
         return;
     // Slices of fluid_slice_fraction · h (not thinner than 0.4 h, the splat's limit), at most
     // kMaxSlices: a wide view of a fine fluid gets thicker slices.
     const float fraction = std::max(settings.fluid_slice_fraction, kMinSliceFraction);
     const int slices =
-        std::clamp(int(std::ceil((depth.far - depth.near) / (fraction * h_min))), 1, kMaxSlices);
+        std::clamp(int(std::ceil((extent.far - extent.near) / (fraction * h_min))), 1, kMaxSlices);
     resize(targets, settings.fluid_grid_tile, slices);
-    const float slice = (depth.far - depth.near) / float(slices);
-    const float grid_far = depth.near + slice * float(grid_size_.z);  // all allocated slices
+    const float slice = (extent.far - extent.near) / float(slices);
+    const float grid_far = extent.near + slice * float(grid_size_.z);  // all allocated slices
     stats_.grid = {grid_size_.x, grid_size_.y, slices};
 
     const glm::vec2 projection_scale{camera.projection[0][0], camera.projection[1][1]};
     const auto set_grid = [&](detail::Program& program, const FluidParticles* fluid) {
         program.set("world_to_view", camera.view);
         program.set("projection_scale", projection_scale);
-        program.set("grid_near", depth.near);
+        program.set("grid_near", extent.near);
         program.set("grid_far", grid_far);
         program.set("grid_size", grid_size_);
         if (fluid) {
@@ -256,9 +252,8 @@ void FluidRenderer::render(const std::vector<FluidParticles>& fluids, const Flui
     march_.set("g_position", 12);
     // Only the fluid's rectangle: the march's early exit still costs a whole shader invocation
     // on a CPU rasteriser (llvmpipe shades 4 × 4 pixels at a time, discarded or not).
-    const PixelRectangle rectangle = fluid_rectangle(fluids, camera, targets.width, targets.height);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(rectangle.x0, rectangle.y0, rectangle.x1 - rectangle.x0, rectangle.y1 - rectangle.y0);
+    glScissor(extent.x0, extent.y0, extent.x1 - extent.x0, extent.y1 - extent.y0);
     glBindVertexArray(empty_vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_SCISSOR_TEST);

@@ -934,11 +934,8 @@ struct Renderer::Impl {
                 fluids.push_back({batch.position.id, batch.count,
                                   settings.fluid_kernel_scale * batch.smoothing_length,
                                   batch.particle_volume, batch.lo, batch.hi});
-        // Called without fluids too: the fluid renderer then forgets its last surface.
-        glActiveTexture(GL_TEXTURE4);
-        glBindTexture(GL_TEXTURE_2D, shadows.size ? shadows.depth[0] : 0);
-        glActiveTexture(GL_TEXTURE5);
-        glBindTexture(GL_TEXTURE_2D, shadows.size ? shadows.depth[1] : 0);
+        // Called without fluids too: the fluid renderer then forgets its last surface. The
+        // shadow maps and the sky are still bound from the lighting pass.
         fluid.render(
             fluids, {view_m, projection, camera_eye(camera), camera.near_plane}, settings,
             {targets.width, targets.height, targets.colour, targets.depth, targets.position},

@@ -23,6 +23,23 @@ namespace viper::cli {
 
 namespace {
 
+// A simulator started with the chosen neighbour search and program, and its step count.
+struct Simulation {
+    std::unique_ptr<Simulator> simulator;
+    std::function<std::uint64_t()> steps;
+};
+template <class SimulatorType, class Options>
+Simulation make_simulation(ComputeContext& context, DataSets data_sets,
+                           const ChosenBroadphase& broadphase, const std::string& program) {
+    Options options;
+    options.broadphase = broadphase.method;
+    options.rebuild = broadphase.rebuild;
+    options.program = program;
+    auto simulator = std::make_unique<SimulatorType>(context, std::move(data_sets), options);
+    auto steps = [s = simulator.get()] { return s->steps(); };
+    return {std::move(simulator), std::move(steps)};
+}
+
 // The neighbour search and the program are chosen as `viper run` chooses them (run_support.hpp).
 struct ViewOptions : SimulationChoices {
     std::string scene;  // empty: the embedded default scene
@@ -83,8 +100,6 @@ void view(const ViewOptions& options) {
     std::cerr << "device: " << context.device().name << "\n";
     // The scene's simulator (docs/scene-format.md): DEM, or SPH whose particles are drawn as
     // spheres of radius h/2, coloured by any attribute (--colour density, pressure, velocity).
-    std::unique_ptr<Simulator> simulation;
-    std::function<std::uint64_t()> steps;
     const std::string fallback =
         loaded.simulator == "sph" ? sph::SphOptions{}.broadphase : dem::DemOptions{}.broadphase;
     // The command line overrides the scene's "run.broadphase", which overrides the defaults.
@@ -97,25 +112,11 @@ void view(const ViewOptions& options) {
               << program << ", neighbour search " << broadphase.method << " (rebuild "
               << rebuild_rule_name(broadphase.rebuild.rule) << ", offset "
               << broadphase.rebuild.offset_fraction << " r_max)\n";
-    if (loaded.simulator == "sph") {
-        sph::SphOptions sph_options;
-        sph_options.broadphase = broadphase.method;
-        sph_options.rebuild = broadphase.rebuild;
-        sph_options.program = program;
-        auto sph =
-            std::make_unique<sph::SphSimulator>(context, std::move(loaded.data_sets), sph_options);
-        steps = [s = sph.get()] { return s->steps(); };
-        simulation = std::move(sph);
-    } else {
-        dem::DemOptions dem_options;
-        dem_options.broadphase = broadphase.method;
-        dem_options.rebuild = broadphase.rebuild;
-        dem_options.program = program;
-        auto dem =
-            std::make_unique<dem::DemSimulator>(context, std::move(loaded.data_sets), dem_options);
-        steps = [d = dem.get()] { return d->steps(); };
-        simulation = std::move(dem);
-    }
+    auto [simulation, steps] = loaded.simulator == "sph"
+                                   ? make_simulation<sph::SphSimulator, sph::SphOptions>(
+                                         context, std::move(loaded.data_sets), broadphase, program)
+                                   : make_simulation<dem::DemSimulator, dem::DemOptions>(
+                                         context, std::move(loaded.data_sets), broadphase, program);
     Simulator& simulator = *simulation;
     simulator.start_thread();
 
