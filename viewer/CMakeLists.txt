@@ -28,3 +28,7 @@ target_link_libraries(viper_viewer PUBLIC viper::compute glm::glm
                       PRIVATE GLEW::GLEW OpenGL::GL glfw PkgConfig::STB)
 target_compile_definitions(viper_viewer PUBLIC GLM_FORCE_CXX17)
 viper_set_warnings(viper_viewer)
+
+# `viper view`: the viewer's subcommand of the one `viper` command (libcompute/cli).
+target_sources(viper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_command.cpp)
+target_link_libraries(viper PRIVATE viper_viewer)

@@ -1,11 +1,10 @@
-# The `viper` command (layer 5: on top of everything; nothing includes it).
+# The `viper` command (layer 5: on top of everything; nothing includes it). Its compute
+# subcommands (run, info) are here; viewer/CMakeLists.txt adds the ones that need a screen
+# (view) to the same executable. Subcommands register themselves (subcommands.hpp), so their
+# sources are compiled into the executable, not into a library the linker could drop them from.
 find_package(CLI11 REQUIRED)
-add_executable(viper main.cpp info_command.cpp run_command.cpp run_sph.cpp)
+add_executable(viper main.cpp subcommands.cpp simulation.cpp summaries.cpp info_command.cpp
+                     run_command.cpp)
 target_link_libraries(viper PRIVATE viper::simulators CLI11::CLI11)
 viper_set_warnings(viper)
-if(VIPER_BUILD_VIEWER)
-  target_sources(viper PRIVATE view_command.cpp)
-  target_link_libraries(viper PRIVATE viper::viewer)
-  target_compile_definitions(viper PRIVATE VIPER_HAS_VIEWER)
-endif()
 install(TARGETS viper EXPORT viperTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

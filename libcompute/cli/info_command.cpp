@@ -1,9 +1,11 @@
 // `viper info`: what OpenCL sees on this machine, and whether the chosen device computes right.
+#include <CLI/CLI.hpp>
+
 #include <iostream>
 #include <memory>
 #include <string>
 
-#include "libcompute/cli/commands.hpp"
+#include "libcompute/cli/subcommands.hpp"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/runtime/opencl/context.hpp"
 #include "libcompute/runtime/opencl/self_check.hpp"
@@ -33,8 +35,6 @@ void run_info(const InfoOptions& options) {
         throw Error("the self-check failed on " + context.device().name);
 }
 
-}  // namespace
-
 void add_info_command(CLI::App& app) {
     auto options = std::make_shared<InfoOptions>();
     auto* info =
@@ -46,5 +46,9 @@ void add_info_command(CLI::App& app) {
         ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 26));
     info->callback([options] { run_info(*options); });
 }
+
+const Subcommand registered{10, add_info_command};
+
+}  // namespace
 
 }  // namespace viper::cli

@@ -1,20 +1,17 @@
-// viper — the command-line entry point. Sub-commands live in *_command.cpp files.
+// viper — the command-line entry point. The subcommands register themselves (subcommands.hpp):
+// run and info from libcompute/cli, view from viewer/cli when the viewer is built.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
-#include "libcompute/cli/commands.hpp"
+#include "libcompute/cli/subcommands.hpp"
 #include "libcompute/runtime/error.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"viper — portable OpenCL kernels for interactive particle physics"};
     app.set_version_flag("--version", "viper 0.1.0");
     app.require_subcommand(1);
-    viper::cli::add_info_command(app);
-    viper::cli::add_run_command(app);
-#ifdef VIPER_HAS_VIEWER
-    viper::cli::add_view_command(app);
-#endif
+    viper::cli::add_subcommands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

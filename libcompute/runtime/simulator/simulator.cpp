@@ -168,7 +168,41 @@ struct Simulator::Applier {
     }
 };
 
-Simulator::Simulator(std::string name) : name_(std::move(name)) {}
+const NamedProgram* find_program(const std::vector<NamedProgram>& programs, std::string_view name) {
+    for (const NamedProgram& program : programs)
+        if (program.name == name)
+            return &program;
+    return nullptr;
+}
+
+std::string program_names(const std::vector<NamedProgram>& programs) {
+    std::string names;
+    for (const NamedProgram& program : programs)
+        names += (names.empty() ? "" : ", ") + program.name;
+    return names;
+}
+
+const std::vector<std::string>& program_steps(const std::vector<NamedProgram>& programs,
+                                              std::string_view name, std::string_view label) {
+    if (const NamedProgram* program = find_program(programs, name))
+        return program->steps;
+    throw Error(std::string(label) + " program '" + std::string(name) + "' is unknown (" +
+                program_names(programs) + ")");
+}
+
+Simulator::Simulator(std::string name, std::vector<NamedProgram> programs)
+    : name_(std::move(name)), programs_(std::move(programs)) {}
+
+void Simulator::set_clock(std::uint64_t steps, double time) {
+    steps_.store(steps, std::memory_order_release);
+    time_.store(time, std::memory_order_release);
+}
+
+void Simulator::advance_clock(double dt) {
+    // One writer (the thread running the loop): load + store, no read-modify-write needed.
+    time_.store(time_.load(std::memory_order_relaxed) + dt, std::memory_order_release);
+    steps_.store(steps_.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+}
 
 Simulator::~Simulator() {
     if (thread_active_.load(std::memory_order_acquire)) {

@@ -39,6 +39,11 @@
 // Threads. submit(), the state queries and the wait functions may be called from any thread.
 // start_thread(), stop(), run_iterations(), control_sequence() and destruction belong to the
 // thread that controls the simulator (the application).
+//
+// The surface every simulator offers its users (the viewer, steering, a remote bridge), local or
+// remote: data sets with their groups and parameters, commands (add, remove, modify, switch),
+// the named step programs, the simulated clock, and copy_to_host(). A device particle simulator
+// fills it in through ParticleSimulator (libcompute/simulators/particle/).
 #pragma once
 
 #include <atomic>
@@ -49,6 +54,7 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -65,6 +71,19 @@ struct CommandError {
     std::string command;          // describe(command)
     std::string message;          // what failed, naming the group/attribute/parameter
 };
+
+// A control sequence a simulator offers under a name ("thesis", "fast", ...).
+struct NamedProgram {
+    std::string name;
+    std::vector<std::string> steps;
+};
+// The program called `name`, or null.
+const NamedProgram* find_program(const std::vector<NamedProgram>& programs, std::string_view name);
+// "thesis, fused, fast": the names, for error messages.
+std::string program_names(const std::vector<NamedProgram>& programs);
+// The steps of the program `name`; Error "<label> program 'name' is unknown (a, b, c)".
+const std::vector<std::string>& program_steps(const std::vector<NamedProgram>& programs,
+                                              std::string_view name, std::string_view label);
 
 class Simulator {
   public:
@@ -84,6 +103,23 @@ class Simulator {
     // Usable while no thread runs, or from inside the simulator's steps and commands; other
     // threads reprogram a running simulator with commands::ProgramSequence. Else Error.
     ControlSequence& control_sequence();
+
+    // ---- step programs ----
+    // The named control sequences this simulator offers, its default first (reprogram with
+    // commands::ProgramSequence{program.steps}).
+    const std::vector<NamedProgram>& programs() const { return programs_; }
+
+    // ---- the simulated clock, from any thread ----
+    // Steps completed since the start of the run (a restart continues the count) and the
+    // simulated time, the sum of dt over them; set_clock() for a restart, while no thread runs.
+    std::uint64_t steps() const { return steps_.load(std::memory_order_acquire); }
+    double time() const { return time_.load(std::memory_order_acquire); }
+    void set_clock(std::uint64_t steps, double time);
+
+    // Brings the host attributes of the active data set up to date with the simulation state
+    // (a device simulator copies its buffers; the default does nothing: the host holds the
+    // state). From the simulator thread, or while no thread runs.
+    virtual void copy_to_host() {}
 
     // ---- commands, from any thread ----
     void submit(Command command);
@@ -124,7 +160,10 @@ class Simulator {
     void rethrow_if_failed() const;
 
   protected:
-    explicit Simulator(std::string name);
+    // `programs`: what programs() offers, the default first; may be empty.
+    explicit Simulator(std::string name, std::vector<NamedProgram> programs = {});
+    // One step of `dt` is done (the simulator's steps call it once per step).
+    void advance_clock(double dt);
     // For destructors of derived simulators: stop the thread before their members go away
     // (the base destructor runs too late for steps bound to derived members). Never throws.
     void shutdown() noexcept;
@@ -162,6 +201,7 @@ class Simulator {
     void wait_state(std::chrono::nanoseconds timeout, Predicate predicate);
 
     std::string name_;
+    std::vector<NamedProgram> programs_;
     DataSets data_sets_;
     ControlSequence sequence_;
     CommandQueue queue_;
@@ -179,6 +219,8 @@ class Simulator {
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> paused_{true};
     std::atomic<std::uint64_t> iteration_{0};
+    std::atomic<std::uint64_t> steps_{0};  // written by the simulator thread only
+    std::atomic<double> time_{0};
     std::atomic<std::uint64_t> submitted_{0};
     std::atomic<std::uint64_t> processed_{0};
     mutable std::mutex state_mutex_;

@@ -52,7 +52,7 @@ DemFastStep::~DemFastStep() {
     }
 }
 
-void DemFastStep::reserve(const FastStepBinding& b) {
+void DemFastStep::reserve(const DemFastBinding& b) {
     auto& buffers = context_.buffers();
     groups_ = (b.spheres + width_ - 1) / width_;
     pitch_ = (groups_ + 2) * width_;  // margins of one width on both sides, see the kernel
@@ -72,7 +72,7 @@ void DemFastStep::reserve(const FastStepBinding& b) {
                   std::size_t{b.spheres} * sizeof(cl_float4));
 }
 
-void DemFastStep::enter(const FastStepBinding& b, const vp_dem_params& params) {
+void DemFastStep::enter(const DemFastBinding& b, const vp_dem_params& params) {
     entered_ = true;
     stepped_ = false;
     if (b.spheres == 0)
@@ -95,7 +95,7 @@ void DemFastStep::enter(const FastStepBinding& b, const vp_dem_params& params) {
     rebuild_ = true;  // lists for x(n+1)
 }
 
-void DemFastStep::prepare_lists(const FastStepBinding& b, Broadphase& broadphase) {
+void DemFastStep::prepare_lists(const DemFastBinding& b, Broadphase& broadphase) {
     auto& kernels = context_.kernels();
     kernels.set_args(prepare_, state_[current_], properties_, list_position_, list_position_low_,
                      built_, b.wall_point, b.wall_normal, group_walls_, b.walls, b.settings.skin,
@@ -115,11 +115,11 @@ void DemFastStep::prepare_lists(const FastStepBinding& b, Broadphase& broadphase
     kernels.enqueue_elements(offsets_, groups_, VP_PARTICLE_LOCAL_SIZE);
 }
 
-FastStepStatus DemFastStep::step(const FastStepBinding& b, const vp_dem_params& params,
-                                 const FastStepLimits& limits, Broadphase& broadphase) {
+DemFastStatus DemFastStep::step(const DemFastBinding& b, const vp_dem_params& params,
+                                const DemFastLimits& limits, Broadphase& broadphase) {
     if (!entered_)
         throw Error("DEM fast step: step() before enter()");
-    FastStepStatus status;
+    DemFastStatus status;
     if (b.spheres == 0)
         return status;
     status.rebuilt_lists = rebuild_;
@@ -134,15 +134,15 @@ FastStepStatus DemFastStep::step(const FastStepBinding& b, const vp_dem_params& 
     stepped_ = true;
     last_ = {params, limits, &broadphase};
     rebuild_ = b.rebuild_every_step || values[3] != 0;
-    status.failed_sphere = values[0] != 0 ? ~values[0] : FastStepStatus::kNoFailure;
+    status.failed_sphere = values[0] != 0 ? ~values[0] : DemFastStatus::kNoFailure;
     status.failure = values[1];
     status.outside_domain = values[2];
     return status;
 }
 
 // The step kernel reading state_[from]; with forces_only it writes only the result buffer.
-void DemFastStep::launch_step(const FastStepBinding& b, const vp_dem_params& params,
-                              const FastStepLimits& limits, const Broadphase& broadphase, int from,
+void DemFastStep::launch_step(const DemFastBinding& b, const vp_dem_params& params,
+                              const DemFastLimits& limits, const Broadphase& broadphase, int from,
                               bool forces_only) {
     auto& kernels = context_.kernels();
     const auto& lists = broadphase.lists();
@@ -167,7 +167,7 @@ DemFastStep::GroupCounts DemFastStep::group_counts() const {
     return counts;
 }
 
-void DemFastStep::write_back(const FastStepBinding& b) {
+void DemFastStep::leave(const DemFastBinding& b) {
     if (!entered_ || !stepped_ || b.spheres == 0)
         return;
     // The last step read P(n+1) from the buffer it did not write; its forces, with the lists

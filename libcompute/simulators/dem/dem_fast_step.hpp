@@ -4,7 +4,7 @@
 //
 // The device state between steps is P(n+1) = (x(n+1), v(n+1/2), w(n+1/2)) in one of two
 // ping-pong buffers (and q(n), updated in place); the data model's float4 buffers are converted at
-// enter() and written back by write_back(), so commands, copy_to_host, outputs and checkpoints see
+// enter() and written back by leave(), so commands, copy_to_host, outputs and checkpoints see
 // the data model as the thesis program leaves it. Neighbour lists come from any Broadphase, rebuilt
 // by the skin rule of kernels/broadphase/skin.cl (evaluated inside the step kernel). Reference: the
 // thesis program (DemSimulator::thesis_program()), bit for bit on PoCL.
@@ -19,7 +19,7 @@
 namespace viper::dem {
 
 // The data model buffers of the simulated spheres and walls (DemSimulator's bound data set).
-struct FastStepBinding {
+struct DemFastBinding {
     std::uint32_t spheres = 0, walls = 0;
     BufferId position, position_low, velocity, angular_velocity, orientation, force, torque;
     BufferId mass, radius, material, max_overlap;
@@ -29,7 +29,7 @@ struct FastStepBinding {
 };
 
 // What the guards and the skin rule found in one step (dem_check's status, docs/dem.md).
-struct FastStepStatus {
+struct DemFastStatus {
     static constexpr std::uint32_t kNoFailure = 0xFFFFFFFFu;
     std::uint32_t failed_sphere = kNoFailure;  // lowest failing sphere
     std::uint32_t failure = 0;                 // 1: non-finite, 2: overlap
@@ -37,7 +37,7 @@ struct FastStepStatus {
     bool rebuilt_lists = false;  // the lists were rebuilt before this step's forces
 };
 
-struct FastStepLimits {
+struct DemFastLimits {
     Float3 domain_min, domain_max;
     float max_overlap_ratio = 0.5f;
 };
@@ -52,19 +52,20 @@ class DemFastStep {
 
     // Starts from the data model's state after step n: computes P(n+1); the next step()
     // rebuilds the neighbour lists. The data model is left as it is.
-    void enter(const FastStepBinding& binding, const vp_dem_params& params);
+    void enter(const DemFastBinding& binding, const vp_dem_params& params);
     bool entered() const { return entered_; }
     // Forgets the device state (the data model changed or another program runs).
-    void leave() { entered_ = false; }
+    void discard() { entered_ = false; }
 
     // Step n+1: forces at x(n+1), v(n+1), the guards, P(n+2). Reads the status back.
-    FastStepStatus step(const FastStepBinding& binding, const vp_dem_params& params,
-                        const FastStepLimits& limits, Broadphase& broadphase);
+    DemFastStatus step(const DemFastBinding& binding, const vp_dem_params& params,
+                       const DemFastLimits& limits, Broadphase& broadphase);
 
     // Writes the state after the last step into the data model's buffers (all attributes the
     // thesis program writes: position(+low), velocities, orientation, force, torque,
-    // max_overlap). Nothing to do before the first step after enter().
-    void write_back(const FastStepBinding& binding);
+    // max_overlap). Nothing to do before the first step after enter(). The device state stays
+    // valid: step() may go on (as SphFastStep::leave).
+    void leave(const DemFastBinding& binding);
 
     unsigned width() const { return width_; }
     // Groups of the last list build, and how many of them load their neighbours with vector
@@ -76,10 +77,10 @@ class DemFastStep {
     GroupCounts group_counts() const;
 
   private:
-    void reserve(const FastStepBinding& binding);
-    void prepare_lists(const FastStepBinding& binding, Broadphase& broadphase);
-    void launch_step(const FastStepBinding& binding, const vp_dem_params& params,
-                     const FastStepLimits& limits, const Broadphase& broadphase, int from,
+    void reserve(const DemFastBinding& binding);
+    void prepare_lists(const DemFastBinding& binding, Broadphase& broadphase);
+    void launch_step(const DemFastBinding& binding, const vp_dem_params& params,
+                     const DemFastLimits& limits, const Broadphase& broadphase, int from,
                      bool forces_only);
 
     ComputeContext& context_;
@@ -96,9 +97,9 @@ class DemFastStep {
     std::uint32_t offset_capacity_ = 0;  // entries per group offset list
     int current_ = 0;                    // state_[current_] holds P(n+1)
     bool entered_ = false, stepped_ = false, rebuild_ = true;
-    struct LastStep {  // what write_back() needs to evaluate the last step's forces again
+    struct LastStep {  // what leave() needs to evaluate the last step's forces again
         vp_dem_params params{};
-        FastStepLimits limits;
+        DemFastLimits limits;
         const Broadphase* broadphase = nullptr;
     } last_;
 };

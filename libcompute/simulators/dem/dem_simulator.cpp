@@ -98,13 +98,8 @@ struct DemSimulator::Bound {
 };
 
 DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptions options)
-    : Simulator("dem"),
-      context_(context),
-      options_(std::move(options)),
-      integrator_(context),
-      broadphase_(make_broadphase(options_.broadphase, context)),
-      rebuild_(context, options_.rebuild.value_or(default_rebuild_policy(options_.broadphase))) {
-    this->data_sets() = std::move(data_sets);
+    : ParticleSimulator("dem", "DEM", context, std::move(data_sets), options, named_programs()),
+      options_(std::move(options)) {
     auto& kernels = context.kernels();
     const auto program = kernels.build_program("dem/dem.cl");
     sphere_kernel_ = kernels.create_kernel(program, "dem_sphere_collisions");
@@ -123,8 +118,7 @@ DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptio
     sequence.register_step(kGravity, [this] { gravity(); });
     sequence.register_step(kAdvanceVelocities, [this] {
         advance_velocities();
-        ++steps_;
-        time_ += static_cast<double>(this->data_sets().active().parameters().as<float>("dt"));
+        advance_clock(static_cast<double>(params().dt));
     });
     sequence.register_step(kCopyToHost, [this] { copy_to_host(); });
     sequence.register_step(kCheck, [this] { check_for_failures(); });
@@ -132,28 +126,23 @@ DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptio
     sequence.register_step(kFastStep, [this] { fast_step(); });
     sequence.register_step(kDoubleSphere, [this] {
         if (labsphere_)
-            labsphere_->double_sphere_boundary(labsphere_buffers(), labsphere_params());
+            labsphere_->double_sphere_boundary(labsphere_buffers(), params());
     });
     sequence.register_step(kWedges, [this] {
         if (labsphere_)
-            labsphere_->wedge_collisions(labsphere_buffers(), labsphere_params());
+            labsphere_->wedge_collisions(labsphere_buffers(), params());
     });
     sequence.register_step(kSinks, [this] {
         if (labsphere_)
-            labsphere_->apply_sinks(labsphere_buffers(), labsphere_params());
+            labsphere_->apply_sinks(labsphere_buffers(), params());
     });
-    sequence.program(program_named(options_.program));
-
-    bind();
-    if (options_.prime_forces)
-        evaluate_forces();
-    context_.finish();
+    start(options_);
 }
 
 DemSimulator::~DemSimulator() {
     shutdown();
-    auto& buffers = context_.buffers();
-    release_device_buffers(data_sets(), buffers, BufferRole::Simulation);
+    auto& buffers = context().buffers();
+    buffers.destroy(check_status_);
     if (pair_table_ != kNoBuffer)
         buffers.destroy(pair_table_);
 }
@@ -188,25 +177,21 @@ std::vector<std::string> DemSimulator::fast_program() {
     return {kFastStep};
 }
 
-std::vector<std::string> DemSimulator::program_named(const std::string& name) {
-    if (name == "thesis")
-        return thesis_program();
-    if (name == "fused")
-        return fused_program();
-    if (name == "fast")
-        return fast_program();
-    throw Error("DEM program '" + name + "' is unknown (thesis, fused, fast)");
+const std::vector<NamedProgram>& DemSimulator::named_programs() {
+    static const std::vector<NamedProgram> programs = {{"thesis", DemSimulator::thesis_program()},
+                                                       {"fused", DemSimulator::fused_program()},
+                                                       {"fast", DemSimulator::fast_program()}};
+    return programs;
 }
 
-void DemSimulator::set_clock(std::uint64_t steps, double time) {
-    steps_ = steps;
-    time_ = time;
+std::vector<std::string> DemSimulator::program_named(const std::string& name) {
+    return program_steps(named_programs(), name, "DEM");
 }
 
 // ---- host <-> device --------------------------------------------------------------------------
 
 void DemSimulator::bind() {
-    auto& buffers = context_.buffers();
+    auto& buffers = context().buffers();
     allocate_device_buffers(data_sets(), buffers, BufferRole::Simulation);
     auto& set = data_sets().active();
     push_dirty(set, buffers, BufferRole::Simulation);
@@ -255,16 +240,16 @@ void DemSimulator::bind() {
                         " but there are " + std::to_string(b->materials) + " materials");
     }
     b->settings.max_radius = max_radius > 0 ? max_radius : 0.5f;
-    b->settings.skin = rebuild_.policy().offset_fraction * b->settings.max_radius;
+    b->settings.skin = rebuild().policy().offset_fraction * b->settings.max_radius;
     grid_bounds(set, spheres, b->settings.max_radius, b->settings.bounds_min,
                 b->settings.bounds_max);
     bound_ = std::move(b);
-    rebuild_.invalidate();  // positions or counts may have changed on the host
+    rebuild().invalidate();  // positions or counts may have changed on the host
     upload_pair_table();
     // LabSphere objects: their steps exist only for data sets that have them (thesis §3.2).
     if (labsphere::has_labsphere_objects(set)) {
         if (!labsphere_)
-            labsphere_ = std::make_unique<labsphere::LabSphereSteps>(context_);
+            labsphere_ = std::make_unique<labsphere::LabSphereSteps>(context());
         labsphere_->bind(set, options_.spheres);
         const auto& steps = control_sequence().steps();
         if (std::find(steps.begin(), steps.end(), kFastStep) != steps.end())
@@ -285,7 +270,7 @@ void DemSimulator::upload_pair_table() {
                                 pair.friction};
         }
     }
-    auto& buffers = context_.buffers();
+    auto& buffers = context().buffers();
     const auto bytes = std::max<std::size_t>(table.size(), 1) * sizeof(vp_contact_params);
     if (pair_table_ == kNoBuffer)
         pair_table_ = buffers.create("dem pair table", bytes);
@@ -295,56 +280,14 @@ void DemSimulator::upload_pair_table() {
     set.materials().clear_dirty();  // materials live on the device only as this table
 }
 
-void DemSimulator::copy_to_host() {
-    if (fast_)
-        fast_->write_back(fast_binding());
-    context_.finish();
-    pull_all(data_sets().active(), context_.buffers(), BufferRole::Simulation);
-}
-
-void DemSimulator::upload_changes() {
+void DemSimulator::upload_dirty() {
     auto& set = data_sets().active();
-    rebuild_.invalidate();  // commands may have moved spheres: rebuild the lists once
-    if (rebind_) {
-        bind();  // allocates what grew, uploads everything that is dirty
-        rebind_ = false;
-    } else {
-        push_dirty(set, context_.buffers(), BufferRole::Simulation);
-        bool materials_changed = false;
-        for (const Attribute& attribute : set.materials().attributes())
-            materials_changed = materials_changed || !attribute.dirty().empty();
-        if (materials_changed)
-            upload_pair_table();
-    }
-    if (reprime_) {
-        evaluate_forces();
-        reprime_ = false;
-    }
-}
-
-// ---- hooks -----------------------------------------------------------------------------------
-
-void DemSimulator::finish_device_work() {
-    context_.finish();
-}
-void DemSimulator::before_commands() {
-    copy_to_host();
-}
-void DemSimulator::after_commands() {
-    if (fast_)
-        fast_->leave();  // before_commands wrote its state back; commands may change it
-    upload_changes();
-}
-// New objects need F before the next half kick; re-evaluating all forces is the simple, correct
-// answer (existing objects see their damping with v(n) instead of v(n - 1/2) once).
-void DemSimulator::on_objects_changed(ObjectGroup&) {
-    rebind_ = reprime_ = true;
-}
-void DemSimulator::on_data_set_switched() {
-    rebind_ = reprime_ = true;
-}
-void DemSimulator::on_reset() {
-    rebind_ = reprime_ = true;
+    push_dirty(set, context().buffers(), BufferRole::Simulation);
+    bool materials_changed = false;
+    for (const Attribute& attribute : set.materials().attributes())
+        materials_changed = materials_changed || !attribute.dirty().empty();
+    if (materials_changed)
+        upload_pair_table();
 }
 
 // ---- the control sequence (thesis §3.2) -------------------------------------------------------
@@ -356,44 +299,38 @@ void DemSimulator::evaluate_forces() {
 }
 
 void DemSimulator::advance_positions_and_rotations() {
-    leave_fast_step();
-    const float dt = data_sets().active().parameters().as<float>("dt");
-    integrator_.advance_positions(bound_->translation, bound_->spheres, dt);
-    integrator_.advance_rotations(bound_->rotation, bound_->spheres, dt);
+    stop_fast_step();
+    const float dt = params().dt;
+    integrator().advance_positions(bound_->translation, bound_->spheres, dt);
+    integrator().advance_rotations(bound_->rotation, bound_->spheres, dt);
 }
 
 void DemSimulator::update_neighbour_lists() {
-    const float dt = data_sets().active().parameters().as<float>("dt");
-    if (!rebuild_.due(bound_->particles, bound_->settings.skin, dt))
-        return;
-    broadphase_->build(bound_->particles, bound_->settings);
-    rebuild_.built(bound_->particles);
-    ++neighbour_builds_;
+    ParticleSimulator::update_neighbour_lists(bound_->particles, bound_->settings, params().dt);
 }
 
 void DemSimulator::reset_forces_and_torques() {
-    auto& buffers = context_.buffers();
+    auto& buffers = context().buffers();
     const auto bytes = std::size_t{bound_->spheres} * sizeof(cl_float4);
     const cl_float4 zero{};
     buffers.fill(bound_->translation.force, &zero, sizeof(zero), 0, bytes);
     buffers.fill(bound_->rotation.torque, &zero, sizeof(zero), 0, bytes);
 }
 
-namespace {
-vp_dem_params dem_params(const DataSet& set, std::uint32_t spheres, std::uint32_t walls,
-                         std::uint32_t materials) {
-    const auto& parameters = set.parameters();
+// The kernels' step parameters (kernels/common/viper_shared.h) from the active data set.
+vp_dem_params DemSimulator::params() const {
+    const auto& b = *bound_;
+    const auto& parameters = data_sets().active().parameters();
     vp_dem_params p{};
     p.gravity = to_cl(parameters.as<Float3>("gravity"));
     p.external_force = to_cl(parameters.as<Float3>("external_force"));
     p.dt = parameters.as<float>("dt");
     p.half_dt = 0.5f * p.dt;
-    p.sphere_count = spheres;
-    p.wall_count = walls;
-    p.material_count = materials;
+    p.sphere_count = b.spheres;
+    p.wall_count = b.walls;
+    p.material_count = b.materials;
     return p;
 }
-}  // namespace
 
 labsphere::SphereBuffers DemSimulator::labsphere_buffers() const {
     const auto& b = *bound_;
@@ -410,95 +347,70 @@ labsphere::SphereBuffers DemSimulator::labsphere_buffers() const {
             pair_table_};
 }
 
-vp_dem_params DemSimulator::labsphere_params() const {
-    const auto& b = *bound_;
-    return dem_params(data_sets().active(), b.spheres, b.walls, b.materials);
-}
-
 void DemSimulator::labsphere_forces() {
     if (!labsphere_)
         return;
     const auto buffers = labsphere_buffers();
-    const auto params = labsphere_params();
-    labsphere_->double_sphere_boundary(buffers, params);
-    labsphere_->wedge_collisions(buffers, params);
-    labsphere_->apply_sinks(buffers, params);
+    const auto p = params();
+    labsphere_->double_sphere_boundary(buffers, p);
+    labsphere_->wedge_collisions(buffers, p);
+    labsphere_->apply_sinks(buffers, p);
 }
 
-// Both contact kernels take the sphere state first and the pair table, force, torque,
-// max_overlap and parameters last (kernels/dem/dem.cl); `first_tail` is where the tail begins.
-void DemSimulator::set_contact_args(KernelId kernel, unsigned first_tail) {
-    auto& kernels = context_.kernels();
+// The contact kernels of kernels/dem/dem.cl take the sphere state first, then their own
+// arguments (`middle`), then the pair table, force, torque, max_overlap and the parameters.
+template <class... Middle>
+void DemSimulator::set_contact_args(KernelId kernel, const Middle&... middle) {
     const auto& b = *bound_;
-    kernels.set_args(kernel, b.translation.position, b.translation.position_low, b.velocity,
-                     b.angular_velocity, b.radius, b.material);
-    kernels.set_arg(kernel, first_tail, pair_table_);
-    kernels.set_arg(kernel, first_tail + 1, b.translation.force);
-    kernels.set_arg(kernel, first_tail + 2, b.rotation.torque);
-    kernels.set_arg(kernel, first_tail + 3, b.max_overlap);
-    kernels.set_arg(kernel, first_tail + 4,
-                    dem_params(data_sets().active(), b.spheres, b.walls, b.materials));
+    context().kernels().set_args(kernel, b.translation.position, b.translation.position_low,
+                                 b.velocity, b.angular_velocity, b.radius, b.material, middle...,
+                                 pair_table_, b.translation.force, b.rotation.torque, b.max_overlap,
+                                 params());
 }
 
 void DemSimulator::sphere_collisions() {
     const auto& b = *bound_;
     if (b.spheres == 0)
         return;
-    auto& kernels = context_.kernels();
-    const auto& lists = broadphase_->lists();
-    set_contact_args(sphere_kernel_, 9);
-    kernels.set_arg(sphere_kernel_, 6, lists.counts);
-    kernels.set_arg(sphere_kernel_, 7, lists.neighbours);
-    kernels.set_arg(sphere_kernel_, 8, lists.capacity);
-    kernels.enqueue_elements(sphere_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
+    const auto& lists = search().lists();
+    set_contact_args(sphere_kernel_, lists.counts, lists.neighbours, lists.capacity);
+    context().kernels().enqueue_elements(sphere_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
 }
 
 void DemSimulator::boundary_collisions() {
     const auto& b = *bound_;
     if (b.walls == 0 || b.spheres == 0)
         return;
-    auto& kernels = context_.kernels();
-    set_contact_args(wall_kernel_, 9);
-    kernels.set_arg(wall_kernel_, 6, b.wall_point);
-    kernels.set_arg(wall_kernel_, 7, b.wall_normal);
-    kernels.set_arg(wall_kernel_, 8, b.wall_material);
-    kernels.enqueue_elements(wall_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
+    set_contact_args(wall_kernel_, b.wall_point, b.wall_normal, b.wall_material);
+    context().kernels().enqueue_elements(wall_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
 }
 
 void DemSimulator::forces() {
     const auto& b = *bound_;
     if (b.spheres == 0)
         return;
-    auto& kernels = context_.kernels();
-    const auto& lists = broadphase_->lists();
-    set_contact_args(forces_kernel_, 13);
-    kernels.set_arg(forces_kernel_, 6, lists.counts);
-    kernels.set_arg(forces_kernel_, 7, lists.neighbours);
-    kernels.set_arg(forces_kernel_, 8, lists.capacity);
-    kernels.set_arg(forces_kernel_, 9, b.wall_point);
-    kernels.set_arg(forces_kernel_, 10, b.wall_normal);
-    kernels.set_arg(forces_kernel_, 11, b.wall_material);
-    kernels.set_arg(forces_kernel_, 12, b.translation.mass);
-    kernels.enqueue_elements(forces_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
+    const auto& lists = search().lists();
+    set_contact_args(forces_kernel_, lists.counts, lists.neighbours, lists.capacity, b.wall_point,
+                     b.wall_normal, b.wall_material, b.translation.mass);
+    context().kernels().enqueue_elements(forces_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
 }
 
 void DemSimulator::gravity() {
-    auto& kernels = context_.kernels();
     const auto& b = *bound_;
-    const auto params = dem_params(data_sets().active(), b.spheres, b.walls, b.materials);
-    kernels.set_args(gravity_kernel_, b.translation.mass, b.translation.force, params);
+    auto& kernels = context().kernels();
+    kernels.set_args(gravity_kernel_, b.translation.mass, b.translation.force, params());
     kernels.enqueue_elements(gravity_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
 }
 
 void DemSimulator::advance_velocities() {
-    const float dt = data_sets().active().parameters().as<float>("dt");
-    integrator_.advance_velocities(bound_->translation, bound_->spheres, dt);
-    integrator_.advance_angular_velocities(bound_->rotation, bound_->spheres, dt);
+    const float dt = params().dt;
+    integrator().advance_velocities(bound_->translation, bound_->spheres, dt);
+    integrator().advance_angular_velocities(bound_->rotation, bound_->spheres, dt);
 }
 
 void DemSimulator::check_for_failures() {
-    auto& buffers = context_.buffers();
-    auto& kernels = context_.kernels();
+    auto& buffers = context().buffers();
+    auto& kernels = context().kernels();
     const auto& b = *bound_;
     if (b.spheres == 0)
         return;
@@ -531,15 +443,15 @@ void DemSimulator::report_failure(std::uint32_t i, std::uint32_t failure) {
                "% of a radius (limit " + std::to_string(kMaxOverlapRatio * 100.f) +
                "%); dt is probably too large for the stiffness";
     }
-    throw Error("step " + std::to_string(steps_) + ": sphere " + std::to_string(i) + " of '" +
+    throw Error("step " + std::to_string(steps()) + ": sphere " + std::to_string(i) + " of '" +
                 options_.spheres + "': " + what);
 }
 
 // ---- the fast program (dem_fast_step.hpp) ---------------------------------------------------
 
-FastStepBinding DemSimulator::fast_binding() const {
+DemFastBinding DemSimulator::fast_binding() const {
     const auto& b = *bound_;
-    FastStepBinding f;
+    DemFastBinding f;
     f.spheres = b.spheres;
     f.walls = b.walls;
     f.position = b.translation.position;
@@ -560,7 +472,7 @@ FastStepBinding DemSimulator::fast_binding() const {
     f.settings = b.settings;
     // The fast step evaluates the displacement rule in its kernel at no cost, so it applies it
     // for fixed_skip too (never later than the thesis rule would, docs/dem.md).
-    f.rebuild_every_step = rebuild_.policy().rule == RebuildRule::every_step;
+    f.rebuild_every_step = rebuild_schedule().policy().rule == RebuildRule::every_step;
     return f;
 }
 
@@ -568,32 +480,40 @@ void DemSimulator::fast_step() {
     const auto& set = data_sets().active();
     if (labsphere_)
         throw Error(fast_refusal(set.name()));
-    const auto& b = *bound_;
     if (!fast_)
-        fast_ = std::make_unique<DemFastStep>(context_, options_.fast_step_width);
+        fast_ = std::make_unique<DemFastStep>(context(), options_.fast_step_width);
     const auto binding = fast_binding();
-    const auto params = dem_params(set, b.spheres, b.walls, b.materials);
+    const auto p = params();
     if (!fast_->entered())
-        fast_->enter(binding, params);
+        fast_->enter(binding, p);
     const auto& parameters = set.parameters();
-    const FastStepLimits limits{parameters.as<Float3>("domain_min"),
-                                parameters.as<Float3>("domain_max"), kMaxOverlapRatio};
-    const auto status = fast_->step(binding, params, limits, *broadphase_);
+    const DemFastLimits limits{parameters.as<Float3>("domain_min"),
+                               parameters.as<Float3>("domain_max"), kMaxOverlapRatio};
+    const auto status = fast_->step(binding, p, limits, search());
     if (status.rebuilt_lists)
-        ++neighbour_builds_;
-    ++steps_;
-    time_ += static_cast<double>(params.dt);
+        count_neighbour_build();
+    advance_clock(static_cast<double>(p.dt));
     spheres_outside_ = status.outside_domain;
-    if (status.failed_sphere != FastStepStatus::kNoFailure)
+    if (status.failed_sphere != DemFastStatus::kNoFailure)
         report_failure(status.failed_sphere, status.failure);
 }
 
-void DemSimulator::leave_fast_step() {
+void DemSimulator::leave_fast_program() {
+    if (fast_)
+        fast_->leave(fast_binding());
+}
+
+void DemSimulator::discard_fast_program() {
+    if (fast_)
+        fast_->discard();
+}
+
+void DemSimulator::stop_fast_step() {
     if (!fast_ || !fast_->entered())
         return;
-    fast_->write_back(fast_binding());
-    fast_->leave();
-    rebuild_.invalidate();  // the fast step built the lists for other positions
+    fast_->leave(fast_binding());
+    fast_->discard();
+    rebuild().invalidate();  // the fast step built the lists for other positions
 }
 
 }  // namespace viper::dem

@@ -17,10 +17,11 @@
 //                                       above 50% of a radius; counts spheres outside the domain
 //   "copy to host"                      (not programmed by default; see copy_to_host())
 //
-// Host data and device buffers follow thesis §3.1 (data/device_sync.hpp): commands act on the
-// host attributes — the simulator copies the device state to the host before a batch of
-// commands and uploads what they changed after it — so steering works while the device holds
-// the state. Forces are evaluated once before the first step (docs/dem.md).
+// Host data and device buffers follow thesis §3.1 through the particle simulator's shell
+// (particle/particle_simulator.hpp): commands act on the host attributes — the device state is
+// copied to the host before a batch of commands and what they changed is uploaded after it — so
+// steering works while the device holds the state. Forces are evaluated once before the first
+// step (docs/dem.md).
 //
 // thesis_program() is the sequence exactly as §3.2 lists it, and what a simulator runs unless
 // reprogrammed; fused_program() runs "forces" in place of the four force steps (fewer launches
@@ -36,63 +37,41 @@
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "broadphase/broadphase.hpp"
-#include "broadphase/rebuild_policy.hpp"
-#include "integrators/velocity_verlet.hpp"
-#include "libcompute/runtime/opencl/context.hpp"
-#include "libcompute/runtime/simulator/simulator.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
 #include "libcompute/simulators/dem/dem_fast_step.hpp"
 #include "libcompute/simulators/labsphere/labsphere.hpp"
+#include "libcompute/simulators/particle/particle_simulator.hpp"
 
 namespace viper::dem {
 
-struct DemOptions {
-    std::string broadphase = "hash_grid";  // the fastest on the default scene (docs/broadphase.md)
-    std::string spheres = kSpheres;        // group names in every data set
+struct DemOptions : ParticleOptions {
+    // Declared, so that `= {}` default arguments value-initialise instead of aggregate-initialising
+    // the base (GCC 12 then reports its strings as maybe uninitialised).
+    DemOptions() = default;
+    std::string spheres = kSpheres;  // group names in every data set
     std::string walls = kWalls;
-    // When the neighbour search is rebuilt and with which offset (Verlet skin, a fraction of the
-    // largest radius); unset: the method's default_rebuild_policy (broadphase/rebuild_policy.hpp).
-    std::optional<RebuildPolicy> rebuild;
-    // Evaluate forces at the initial state before the first step. A restart from a checkpoint
-    // turns this off: the checkpoint holds the forces of the interrupted run.
-    bool prime_forces = true;
-    // The control sequence to start with: "thesis", "fused" or "fast" (program_named()), and
-    // the spheres per work-item of the fast program (8 or 16).
-    std::string program = "thesis";
-    unsigned fast_step_width = 16;
+    // ParticleOptions::program: "thesis" (the default), "fused" or "fast" (programs()).
+    unsigned fast_step_width = 16;  // spheres per work-item of the fast program (8 or 16)
 };
 
-class DemSimulator final : public Simulator {
+class DemSimulator final : public ParticleSimulator {
   public:
     DemSimulator(ComputeContext& context, DataSets data_sets, DemOptions options = {});
     ~DemSimulator() override;
 
-    // The control sequences (names of registered steps) this simulator can run.
+    // The control sequences (names of registered steps) this simulator can run; programs()
+    // offers them as "thesis" (the default), "fused" and "fast".
     static std::vector<std::string> fused_program();
     static std::vector<std::string> thesis_program();
     static std::vector<std::string> fast_program();
     // "thesis", "fused" or "fast"; anything else throws Error naming the known programs.
     static std::vector<std::string> program_named(const std::string& name);
+    // The programs by name, the default first (what programs() offers).
+    static const std::vector<NamedProgram>& named_programs();
 
-    // Copies the active data set's device state into its host attributes. From the simulator
-    // thread, or while no thread runs.
-    void copy_to_host();
-
-    // Steps completed since the start of the run (a restart continues the count) and the
-    // simulated time, sum of dt over them.
-    std::uint64_t steps() const { return steps_; }
-    double time() const { return time_; }
-    void set_clock(std::uint64_t steps, double time);
-
-    const Broadphase& broadphase() const { return *broadphase_; }
-    // Neighbour-list builds so far (with a skin, far fewer than steps).
-    std::uint64_t neighbour_builds() const { return neighbour_builds_; }
-    const RebuildSchedule& rebuild_schedule() const { return rebuild_; }
     // The fast program's driver once it has run (else null), for its diagnostics.
     const DemFastStep* fast_step_driver() const { return fast_.get(); }
     // The LabSphere steps of the active data set (wedges, sinks, double-sphere boundary), or
@@ -101,27 +80,21 @@ class DemSimulator final : public Simulator {
     const labsphere::LabSphereSteps* labsphere() const { return labsphere_.get(); }
     // Spheres whose centre was outside [domain_min, domain_max] at the last check.
     std::uint32_t spheres_outside_domain() const { return spheres_outside_; }
-    ComputeContext& context() { return context_; }
-
-  protected:
-    void finish_device_work() override;
-    void before_commands() override;
-    void after_commands() override;
-    void on_objects_changed(ObjectGroup& group) override;
-    void on_data_set_switched() override;
-    void on_reset() override;
 
   private:
     struct Bound;  // device buffer ids and counts of the active data set
-    void bind();
-    void upload_changes();
+    void bind() override;
+    void upload_dirty() override;
+    void evaluate_forces() override;
+    void leave_fast_program() override;
+    void discard_fast_program() override;
     void upload_pair_table();
-    void evaluate_forces();
 
     void advance_positions_and_rotations();
     void update_neighbour_lists();
     void reset_forces_and_torques();
-    void set_contact_args(KernelId kernel, unsigned first_tail);
+    template <class... Middle>
+    void set_contact_args(KernelId kernel, const Middle&... middle);
     void sphere_collisions();
     void boundary_collisions();
     void gravity();
@@ -130,18 +103,13 @@ class DemSimulator final : public Simulator {
     void check_for_failures();
     void labsphere_forces();  // the three LabSphere steps, for the force evaluation before a step
     labsphere::SphereBuffers labsphere_buffers() const;
-    vp_dem_params labsphere_params() const;
+    vp_dem_params params() const;
     [[noreturn]] void report_failure(std::uint32_t sphere, std::uint32_t failure);
-    FastStepBinding fast_binding() const;
+    DemFastBinding fast_binding() const;
     void fast_step();
-    void leave_fast_step();  // the data model gets the fast step's state, other steps may run
+    void stop_fast_step();  // the data model gets the fast step's state, other steps may run
 
-    ComputeContext& context_;
     DemOptions options_;
-    VelocityVerlet integrator_;
-    std::unique_ptr<Broadphase> broadphase_;
-    RebuildSchedule rebuild_;
-    std::uint64_t neighbour_builds_ = 0;
     KernelId sphere_kernel_, wall_kernel_, gravity_kernel_, check_kernel_, forces_kernel_;
     BufferId check_status_ = kNoBuffer;
     std::uint32_t spheres_outside_ = 0;
@@ -149,10 +117,6 @@ class DemSimulator final : public Simulator {
     std::unique_ptr<Bound> bound_;
     std::unique_ptr<DemFastStep> fast_;                     // built on the first fast step
     std::unique_ptr<labsphere::LabSphereSteps> labsphere_;  // only for data sets with such objects
-    bool rebind_ = false;   // groups resized, data set switched or reset
-    bool reprime_ = false;  // forces must be evaluated again (switch, reset)
-    std::uint64_t steps_ = 0;
-    double time_ = 0;
 };
 
 }  // namespace viper::dem

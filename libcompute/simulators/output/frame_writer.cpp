@@ -85,6 +85,11 @@ class SeriesWriter final : public FrameWriter {
         return path;
     }
 
+    const std::filesystem::path& directory() const override { return directory_; }
+    std::filesystem::path series_path() const override {
+        return format_ == Format::Vtp ? pvd_path() : std::filesystem::path{};
+    }
+
   private:
     std::filesystem::path pvd_path() const { return directory_ / (scene_ + ".pvd"); }
 

@@ -80,6 +80,10 @@ class FrameWriter {
     virtual Format format() const = 0;
     // <directory>/<scene>_<step>.<ext>, the step zero-padded to 8 digits (more when larger).
     virtual std::filesystem::path frame_path(std::uint64_t step) const = 0;
+    virtual const std::filesystem::path& directory() const = 0;
+    // The file that opens the whole series (vtp: <directory>/<scene>.pvd); empty for the other
+    // formats, whose frames are opened as a numbered sequence.
+    virtual std::filesystem::path series_path() const = 0;
 };
 
 // Creates `directory` if needed (Error naming it otherwise). `scene_name` is made safe for file

@@ -42,15 +42,10 @@ struct SphSimulator::Bound {
 };
 
 SphSimulator::SphSimulator(ComputeContext& context, DataSets data_sets, SphOptions options)
-    : Simulator("sph"),
-      context_(context),
-      options_(std::move(options)),
-      integrator_(context),
-      broadphase_(make_broadphase(options_.broadphase, context)),
-      rebuild_(context, options_.rebuild.value_or(default_rebuild_policy(options_.broadphase))) {
+    : ParticleSimulator("sph", "SPH", context, std::move(data_sets), options, named_programs()),
+      options_(std::move(options)) {
     if (options_.check_interval == 0)
         throw Error("SphOptions::check_interval must be >= 1");
-    this->data_sets() = std::move(data_sets);
     auto& kernels = context.kernels();
     const auto program = kernels.build_program("sph/sph.cl");
     density_kernel_ = kernels.create_kernel(program, "sph_density");
@@ -67,23 +62,16 @@ SphSimulator::SphSimulator(ComputeContext& context, DataSets data_sets, SphOptio
     sequence.register_step(kForces, [this] { forces(); });
     sequence.register_step(kAdvanceVelocities, [this] {
         advance_velocities();
-        ++steps_;
-        time_ += static_cast<double>(bound_->parameters.dt);
+        advance_clock(static_cast<double>(bound_->parameters.dt));
     });
     sequence.register_step(kCheck, [this] { check(); });
     sequence.register_step(kFastStep, [this] { fast_step(); });
-    sequence.program(program_named(options_.program));
-
-    bind();
-    if (options_.prime_forces)
-        evaluate_forces();
-    context_.finish();
+    start(options_);
 }
 
 SphSimulator::~SphSimulator() {
     shutdown();
-    auto& buffers = context_.buffers();
-    release_device_buffers(data_sets(), buffers, BufferRole::Simulation);
+    auto& buffers = context().buffers();
     buffers.destroy(parameters_);
     buffers.destroy(check_status_);
 }
@@ -96,17 +84,14 @@ std::vector<std::string> SphSimulator::fast_program() {
     return {kFastStep, kCheck};
 }
 
-std::vector<std::string> SphSimulator::program_named(const std::string& name) {
-    if (name == "readable")
-        return readable_program();
-    if (name == "fast")
-        return fast_program();
-    throw Error("unknown SPH program '" + name + "' (readable, fast)");
+const std::vector<NamedProgram>& SphSimulator::named_programs() {
+    static const std::vector<NamedProgram> programs = {
+        {"readable", SphSimulator::readable_program()}, {"fast", SphSimulator::fast_program()}};
+    return programs;
 }
 
-void SphSimulator::set_clock(std::uint64_t steps, double time) {
-    steps_ = steps;
-    time_ = time;
+std::vector<std::string> SphSimulator::program_named(const std::string& name) {
+    return program_steps(named_programs(), name, "SPH");
 }
 
 std::uint32_t SphSimulator::particle_count() const {
@@ -114,7 +99,7 @@ std::uint32_t SphSimulator::particle_count() const {
 }
 
 void SphSimulator::bind() {
-    auto& buffers = context_.buffers();
+    auto& buffers = context().buffers();
     allocate_device_buffers(data_sets(), buffers, BufferRole::Simulation);
     auto& set = data_sets().active();
     push_dirty(set, buffers, BufferRole::Simulation);
@@ -144,72 +129,37 @@ void SphSimulator::bind() {
                 std::to_string(radius.at<float>(i)) +
                 "; SPH particles need radius = smoothing_length/2 = " + std::to_string(0.5f * h));
     b->settings.max_radius = 0.5f * h;
-    b->settings.skin = rebuild_.policy().offset_fraction * b->settings.max_radius;
+    b->settings.skin = rebuild().policy().offset_fraction * b->settings.max_radius;
     const auto& lo = fluid_parameters_now.domain_min;
     const auto& hi = fluid_parameters_now.domain_max;
     b->settings.bounds_min = Float3{float(lo[0]), float(lo[1]), float(lo[2])};
     b->settings.bounds_max = Float3{float(hi[0]), float(hi[1]), float(hi[2])};
     bound_ = std::move(b);
-    rebuild_.invalidate();
+    rebuild().invalidate();
     upload_parameters();
 }
 
 void SphSimulator::upload_parameters() {
     auto& b = *bound_;
     b.parameters = device_parameters(fluid_parameters(data_sets().active()), b.particles);
-    context_.buffers().write(parameters_, 0, &b.parameters, sizeof(b.parameters));
+    context().buffers().write(parameters_, 0, &b.parameters, sizeof(b.parameters));
 }
 
-void SphSimulator::copy_to_host() {
-    leave_fast_step();
-    context_.finish();
-    pull_all(data_sets().active(), context_.buffers(), BufferRole::Simulation);
-}
-
-void SphSimulator::upload_changes() {
-    rebuild_.invalidate();  // commands may have moved particles
-    // A new smoothing length: the broad phase searches with R = h/2, so every radius follows.
+// A new smoothing length: the broad phase searches with R = h/2, so every radius follows.
+void SphSimulator::prepare_upload() {
     auto& set = data_sets().active();
     const float half_h = 0.5f * set.parameters().as<float>("smoothing_length");
-    if (half_h != bound_->settings.max_radius) {
-        auto& radius = set.group(options_.fluid).attribute("radius");
-        for (std::size_t i = 0; i < radius.size(); ++i)
-            radius.set(i, half_h);
-        rebind_ = reprime_ = true;
-    }
-    if (rebind_) {
-        bind();
-        rebind_ = false;
-    } else {
-        push_dirty(data_sets().active(), context_.buffers(), BufferRole::Simulation);
-        upload_parameters();
-    }
-    if (reprime_) {
-        evaluate_forces();
-        reprime_ = false;
-    }
-    fast_current_ = false;  // the data model holds the state now: the fast step enters again
+    if (half_h == bound_->settings.max_radius)
+        return;
+    auto& radius = set.group(options_.fluid).attribute("radius");
+    for (std::size_t i = 0; i < radius.size(); ++i)
+        radius.set(i, half_h);
+    request_rebind();
 }
 
-// ---- hooks -----------------------------------------------------------------------------------
-
-void SphSimulator::finish_device_work() {
-    context_.finish();
-}
-void SphSimulator::before_commands() {
-    copy_to_host();
-}
-void SphSimulator::after_commands() {
-    upload_changes();
-}
-void SphSimulator::on_objects_changed(ObjectGroup&) {
-    rebind_ = reprime_ = true;
-}
-void SphSimulator::on_data_set_switched() {
-    rebind_ = reprime_ = true;
-}
-void SphSimulator::on_reset() {
-    rebind_ = reprime_ = true;
+void SphSimulator::upload_dirty() {
+    push_dirty(data_sets().active(), context().buffers(), BufferRole::Simulation);
+    upload_parameters();
 }
 
 // ---- the control sequence --------------------------------------------------------------------
@@ -221,26 +171,22 @@ void SphSimulator::evaluate_forces() {
 }
 
 void SphSimulator::advance_positions() {
-    leave_fast_step();  // a switch from the fast program: its state moves to the data model
+    leave_fast_program();  // a switch from the fast program: its state moves to the data model
     fast_current_ = false;
-    integrator_.advance_positions(bound_->translation, bound_->particles, bound_->parameters.dt);
+    integrator().advance_positions(bound_->translation, bound_->particles, bound_->parameters.dt);
 }
 
 void SphSimulator::update_neighbour_lists() {
     const auto& b = *bound_;
-    if (!rebuild_.due(b.search, b.settings.skin, b.parameters.dt))
-        return;
-    broadphase_->build(b.search, b.settings);
-    rebuild_.built(b.search);
-    ++neighbour_builds_;
+    ParticleSimulator::update_neighbour_lists(b.search, b.settings, b.parameters.dt);
 }
 
 void SphSimulator::density_and_pressure() {
     const auto& b = *bound_;
     if (b.particles == 0)
         return;
-    const auto& lists = broadphase_->lists();
-    auto& kernels = context_.kernels();
+    const auto& lists = search().lists();
+    auto& kernels = context().kernels();
     kernels.set_args(density_kernel_, b.translation.position, b.translation.position_low, b.density,
                      b.pressure, lists.counts, lists.neighbours, lists.capacity, parameters_);
     kernels.enqueue_elements(density_kernel_, b.particles, VP_PARTICLE_LOCAL_SIZE);
@@ -250,8 +196,8 @@ void SphSimulator::forces() {
     const auto& b = *bound_;
     if (b.particles == 0)
         return;
-    const auto& lists = broadphase_->lists();
-    auto& kernels = context_.kernels();
+    const auto& lists = search().lists();
+    auto& kernels = context().kernels();
     kernels.set_args(forces_kernel_, b.translation.position, b.translation.position_low, b.velocity,
                      b.density, b.pressure, b.translation.force, lists.counts, lists.neighbours,
                      lists.capacity, parameters_);
@@ -259,16 +205,16 @@ void SphSimulator::forces() {
 }
 
 void SphSimulator::advance_velocities() {
-    integrator_.advance_velocities(bound_->translation, bound_->particles, bound_->parameters.dt);
+    integrator().advance_velocities(bound_->translation, bound_->particles, bound_->parameters.dt);
 }
 
 void SphSimulator::check() {
     const auto& b = *bound_;
-    if (b.particles == 0 || steps_ % options_.check_interval != 0)
+    if (b.particles == 0 || steps() % options_.check_interval != 0)
         return;
-    leave_fast_step();
-    auto& buffers = context_.buffers();
-    auto& kernels = context_.kernels();
+    leave_fast_program();
+    auto& buffers = context().buffers();
+    auto& kernels = context().kernels();
     const vp_uint initial[4] = {kNoFailure, 0, 0, 0};
     buffers.write(check_status_, 0, initial, sizeof(initial));
     kernels.set_args(check_kernel_, b.translation.position, b.velocity, b.translation.force,
@@ -279,7 +225,7 @@ void SphSimulator::check() {
     if (status[0] != kNoFailure) {
         throw Error("SPH: particle " + std::to_string(status[0]) + " of group '" + options_.fluid +
                     "' has a non-finite position, velocity or force after step " +
-                    std::to_string(steps_) + " (t = " + std::to_string(time_) +
+                    std::to_string(steps()) + " (t = " + std::to_string(time()) +
                     " s); the time step " + std::to_string(b.parameters.dt) +
                     " s may be too large for the fluid's stiffness (docs/sph.md, time step)");
     }
@@ -302,7 +248,7 @@ void SphSimulator::fast_step() {
     const auto& b = *bound_;
     if (b.particles > 0) {
         if (!fast_)
-            fast_ = std::make_unique<SphFastStep>(context_);
+            fast_ = std::make_unique<SphFastStep>(context());
         if (!fast_current_) {
             // The data model's state, its forces included (primed or left by the readable steps).
             fast_->enter({b.translation.position, b.translation.position_low, b.velocity,
@@ -312,15 +258,18 @@ void SphSimulator::fast_step() {
         }
         fast_->step(b.parameters);
     }
-    ++steps_;
-    time_ += static_cast<double>(b.parameters.dt);
+    advance_clock(static_cast<double>(b.parameters.dt));
 }
 
 // Writes the fast state to the data model's buffers; the fast state stays valid, so the fast
 // program goes on without entering again unless the data model's state is changed.
-void SphSimulator::leave_fast_step() {
+void SphSimulator::leave_fast_program() {
     if (fast_ && fast_current_)
         fast_->leave();
+}
+
+void SphSimulator::discard_fast_program() {
+    fast_current_ = false;  // the data model holds the state now: the fast step enters again
 }
 
 }  // namespace viper::sph

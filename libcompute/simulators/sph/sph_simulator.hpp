@@ -18,34 +18,29 @@
 // the same physics summed in cell order (agrees with the readable program to float rounding),
 // 5–6× its throughput. Programs may be switched between runs; the state moves along.
 //
-// Forces are evaluated once before the first step. Steering works as in DEM: commands act on
-// the host attributes, the simulator copies the device state to the host before a batch of
-// commands and uploads what they changed after it.
+// Forces are evaluated once before the first step. Steering works as in DEM, through the same
+// shell (particle/particle_simulator.hpp): commands act on the host attributes, the device state
+// is copied to the host before a batch of commands and what they changed is uploaded after it.
 #pragma once
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "broadphase/broadphase.hpp"
-#include "broadphase/rebuild_policy.hpp"
-#include "integrators/velocity_verlet.hpp"
-#include "libcompute/runtime/opencl/context.hpp"
-#include "libcompute/runtime/simulator/simulator.hpp"
+#include "libcompute/simulators/particle/particle_simulator.hpp"
 #include "libcompute/simulators/sph/sph_data.hpp"
 #include "libcompute/simulators/sph/sph_fast_step.hpp"
 
 namespace viper::sph {
 
-struct SphOptions {
-    std::string broadphase = "hash_grid";
+struct SphOptions : ParticleOptions {
+    // Declared, so that `= {}` default arguments value-initialise instead of aggregate-initialising
+    // the base (GCC 12 then reports its strings as maybe uninitialised).
+    SphOptions() = default;
     std::string fluid = kFluid;  // the particle group simulated
-    // Neighbour-list rebuilds; unset: the method's default_rebuild_policy.
-    std::optional<RebuildPolicy> rebuild;
-    bool prime_forces = true;          // evaluate ρ, p and F at the initial state
-    std::string program = "readable";  // program_named()
+    // ParticleOptions::program: "readable" (the default) or "fast" (programs()); the
+    // ParticleOptions::rebuild offset is a fraction of h/2.
     // The check step reads its status back every this many steps (1: every step).
     std::uint32_t check_interval = 10;
 };
@@ -61,43 +56,34 @@ struct SphDiagnostics {
     TimeStepLimits last_limits;           // at the last check
 };
 
-class SphSimulator final : public Simulator {
+class SphSimulator final : public ParticleSimulator {
   public:
     SphSimulator(ComputeContext& context, DataSets data_sets, SphOptions options = {});
     ~SphSimulator() override;
 
+    // The control sequences this simulator can run; programs() offers them as "readable" (the
+    // default) and "fast".
     static std::vector<std::string> readable_program();
     static std::vector<std::string> fast_program();
     // "readable" or "fast"; anything else throws Error naming the known programs.
     static std::vector<std::string> program_named(const std::string& name);
+    // The programs by name, the default first (what programs() offers).
+    static const std::vector<NamedProgram>& named_programs();
 
-    // Copies the active data set's device state into its host attributes.
-    void copy_to_host();
-
-    std::uint64_t steps() const { return steps_; }
-    double time() const { return time_; }
-    void set_clock(std::uint64_t steps, double time);
-    std::uint64_t neighbour_builds() const { return neighbour_builds_; }
-    const Broadphase& broadphase() const { return *broadphase_; }
     const SphDiagnostics& diagnostics() const { return diagnostics_; }
     // The fast program's driver once it has run (else null), for its statistics.
     const SphFastStep* fast_step_driver() const { return fast_.get(); }
     std::uint32_t particle_count() const;
 
-  protected:
-    void finish_device_work() override;
-    void before_commands() override;
-    void after_commands() override;
-    void on_objects_changed(ObjectGroup& group) override;
-    void on_data_set_switched() override;
-    void on_reset() override;
-
   private:
     struct Bound;
-    void bind();
+    void bind() override;
+    void upload_dirty() override;
+    void evaluate_forces() override;
+    void leave_fast_program() override;
+    void discard_fast_program() override;
+    void prepare_upload() override;
     void upload_parameters();
-    void upload_changes();
-    void evaluate_forces();
 
     void advance_positions();
     void update_neighbour_lists();
@@ -106,14 +92,8 @@ class SphSimulator final : public Simulator {
     void advance_velocities();
     void check();
     void fast_step();
-    void leave_fast_step();  // the data model gets the fast state; readable steps may run
 
-    ComputeContext& context_;
     SphOptions options_;
-    VelocityVerlet integrator_;
-    std::unique_ptr<Broadphase> broadphase_;
-    RebuildSchedule rebuild_;
-    std::uint64_t neighbour_builds_ = 0;
     KernelId density_kernel_, forces_kernel_, check_kernel_;
     BufferId parameters_ = kNoBuffer;
     BufferId check_status_ = kNoBuffer;
@@ -121,10 +101,6 @@ class SphSimulator final : public Simulator {
     std::unique_ptr<SphFastStep> fast_;  // built on the first fast step
     bool fast_current_ = false;          // fast_ holds the current state (the AoS may be stale)
     SphDiagnostics diagnostics_;
-    bool rebind_ = false;
-    bool reprime_ = false;
-    std::uint64_t steps_ = 0;
-    double time_ = 0;
 };
 
 }  // namespace viper::sph

@@ -1,19 +1,19 @@
 // `viper view`: a DEM or SPH scene (a JSON file, or the embedded default) simulated in its own
 // thread and shown live in an OpenGL window (thesis §4.1); headless with --frames/--screenshot
-// under Xvfb (docs/viewer.md).
+// under Xvfb (docs/viewer.md). It needs a screen, so it lives with the viewer; the compute
+// subcommands are in libcompute/cli.
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
-#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "libcompute/cli/commands.hpp"
-#include "libcompute/cli/run_support.hpp"
+#include "libcompute/cli/simulation.hpp"
+#include "libcompute/cli/subcommands.hpp"
 #include "libcompute/runtime/error.hpp"
-#include "libcompute/simulators/dem/dem_simulator.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
-#include "libcompute/simulators/sph/sph_simulator.hpp"
 #include "viewer/input.hpp"
 #include "viewer/sky_box.hpp"
 #include "viewer/viewer.hpp"
@@ -23,24 +23,7 @@ namespace viper::cli {
 
 namespace {
 
-// A simulator started with the chosen neighbour search and program, and its step count.
-struct Simulation {
-    std::unique_ptr<Simulator> simulator;
-    std::function<std::uint64_t()> steps;
-};
-template <class SimulatorType, class Options>
-Simulation make_simulation(ComputeContext& context, DataSets data_sets,
-                           const ChosenBroadphase& broadphase, const std::string& program) {
-    Options options;
-    options.broadphase = broadphase.method;
-    options.rebuild = broadphase.rebuild;
-    options.program = program;
-    auto simulator = std::make_unique<SimulatorType>(context, std::move(data_sets), options);
-    auto steps = [s = simulator.get()] { return s->steps(); };
-    return {std::move(simulator), std::move(steps)};
-}
-
-// The neighbour search and the program are chosen as `viper run` chooses them (run_support.hpp).
+// The neighbour search and the program are chosen as `viper run` chooses them (simulation.hpp).
 struct ViewOptions : SimulationChoices {
     std::string scene;  // empty: the embedded default scene
     std::uint64_t frames = 0;
@@ -99,24 +82,10 @@ void view(const ViewOptions& options) {
     ComputeContext context({.device = options.device, .profiling = false});
     std::cerr << "device: " << context.device().name << "\n";
     // The scene's simulator (docs/scene-format.md): DEM, or SPH whose particles are drawn as
-    // spheres of radius h/2, coloured by any attribute (--colour density, pressure, velocity).
-    const std::string fallback =
-        loaded.simulator == "sph" ? sph::SphOptions{}.broadphase : dem::DemOptions{}.broadphase;
-    // The command line overrides the scene's "run.broadphase", which overrides the defaults.
-    const auto broadphase = choose_broadphase(options, loaded, fallback);
-    const std::string program =
-        loaded.simulator == "sph"
-            ? choose_sph_program(options, loaded)
-            : choose_dem_program(options, loaded, loaded.data_sets, broadphase.rebuild);
-    std::cerr << "simulation: " << (loaded.simulator == "sph" ? "SPH" : "DEM") << ", program "
-              << program << ", neighbour search " << broadphase.method << " (rebuild "
-              << rebuild_rule_name(broadphase.rebuild.rule) << ", offset "
-              << broadphase.rebuild.offset_fraction << " r_max)\n";
-    auto [simulation, steps] = loaded.simulator == "sph"
-                                   ? make_simulation<sph::SphSimulator, sph::SphOptions>(
-                                         context, std::move(loaded.data_sets), broadphase, program)
-                                   : make_simulation<dem::DemSimulator, dem::DemOptions>(
-                                         context, std::move(loaded.data_sets), broadphase, program);
+    // a fluid, or as spheres of radius h/2 coloured by any attribute (--colour density).
+    SimulationPlan plan = plan_simulation(loaded, options);
+    std::cerr << "simulation: " << describe(plan) << "\n";
+    const auto simulation = start_simulation(context, std::move(plan));
     Simulator& simulator = *simulation;
     simulator.start_thread();
 
@@ -139,11 +108,9 @@ void view(const ViewOptions& options) {
         throw;
     }
     simulator.stop();
-    std::printf("view: %llu steps simulated%s%s\n", static_cast<unsigned long long>(steps()),
+    std::printf("view: %llu steps simulated%s%s\n", static_cast<unsigned long long>(simulator.steps()),
                 options.screenshot.empty() ? "" : ", screenshot ", options.screenshot.c_str());
 }
-
-}  // namespace
 
 void add_view_command(CLI::App& app) {
     auto options = std::make_shared<ViewOptions>();
@@ -172,5 +139,9 @@ void add_view_command(CLI::App& app) {
     command->add_flag("--paused", options->paused, "Start with the simulation paused");
     command->callback([options] { view(*options); });
 }
+
+const Subcommand registered{30, add_view_command};
+
+}  // namespace
 
 }  // namespace viper::cli
