@@ -70,13 +70,11 @@ FluidExtent fluid_extent(const std::vector<FluidParticles>& fluids, const FluidC
 
 FluidRenderer::FluidRenderer() {
     glGenVertexArrays(1, &vao_);
-    glGenVertexArrays(1, &empty_vao_);
 }
 
 FluidRenderer::~FluidRenderer() {
     release();
     glDeleteVertexArrays(1, &vao_);
-    glDeleteVertexArrays(1, &empty_vao_);
 }
 
 void FluidRenderer::release() {
@@ -124,20 +122,11 @@ void FluidRenderer::resize(const FluidTargets& targets, int tile, int slices) {
     detail::check_framebuffer("fluid grid");
 
     bounds_texture_ = detail::make_texture(GL_RG32F, wanted.x, wanted.y, GL_RG, GL_FLOAT);
-    glGenFramebuffers(1, &bounds_framebuffer_);
-    glBindFramebuffer(GL_FRAMEBUFFER, bounds_framebuffer_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, bounds_texture_, 0);
-    detail::check_framebuffer("fluid bounds");
+    bounds_framebuffer_ = detail::make_framebuffer("fluid bounds", {bounds_texture_});
 
     surface_ = detail::make_texture(GL_RGBA32F, targets.width, targets.height, GL_RGBA, GL_FLOAT);
-    glGenFramebuffers(1, &march_framebuffer_);
-    glBindFramebuffer(GL_FRAMEBUFFER, march_framebuffer_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, targets.colour, 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, surface_, 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, targets.depth, 0);
-    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glDrawBuffers(2, buffers);
-    detail::check_framebuffer("fluid march");
+    march_framebuffer_ =
+        detail::make_framebuffer("fluid march", {targets.colour, surface_}, targets.depth);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -254,8 +243,7 @@ void FluidRenderer::render(const std::vector<FluidParticles>& fluids, const Flui
     // on a CPU rasteriser (llvmpipe shades 4 × 4 pixels at a time, discarded or not).
     glEnable(GL_SCISSOR_TEST);
     glScissor(extent.x0, extent.y0, extent.x1 - extent.x0, extent.y1 - extent.y0);
-    glBindVertexArray(empty_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    triangle_.draw();
     glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(0);
     glActiveTexture(GL_TEXTURE0);

@@ -21,6 +21,7 @@
 
 #include <glm/glm.hpp>
 
+#include "viewer/detail/fullscreen_triangle.hpp"
 #include "viewer/detail/gl.hpp"
 #include "viewer/detail/gl_program.hpp"
 #include "viewer/render_settings.hpp"
@@ -86,7 +87,8 @@ class FluidRenderer {
     detail::Program march_{
         "fluid ray march",
         {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "fluid_march.frag"}}};
-    GLuint vao_ = 0, empty_vao_ = 0;
+    detail::FullscreenTriangle triangle_;  // the march
+    GLuint vao_ = 0;
     GLuint grid_ = 0, grid_framebuffer_ = 0;              // the density grid (3D, R32F), layered
     GLuint bounds_texture_ = 0, bounds_framebuffer_ = 0;  // (−front, back) per tile (RG32F)
     GLuint surface_ = 0, march_framebuffer_ = 0;          // normal + thickness per pixel (RGBA32F)

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "libcompute/runtime/error.hpp"
 
@@ -27,6 +28,29 @@ void check_framebuffer(const char* what) {
         throw Error(std::string("the ") + what + " framebuffer is incomplete (status 0x" + hex +
                     ")");
     }
+}
+
+GLuint make_framebuffer(const char* what, std::initializer_list<GLuint> colours, GLuint depth) {
+    GLuint framebuffer = 0;
+    glGenFramebuffers(1, &framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    std::vector<GLenum> buffers;
+    for (GLuint colour : colours) {
+        const auto attachment = GLenum(GL_COLOR_ATTACHMENT0 + buffers.size());
+        glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, colour, 0);
+        buffers.push_back(attachment);
+    }
+    if (depth)
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth, 0);
+    // One colour attachment is drawn by default; several must be named, none switched off.
+    if (buffers.size() > 1) {
+        glDrawBuffers(GLsizei(buffers.size()), buffers.data());
+    } else if (buffers.empty()) {
+        glDrawBuffer(GL_NONE);
+        glReadBuffer(GL_NONE);
+    }
+    check_framebuffer(what);
+    return framebuffer;
 }
 
 }  // namespace viper::viewer::detail
