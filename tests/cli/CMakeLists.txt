@@ -21,6 +21,39 @@ add_test(NAME cli.run_default_scene COMMAND viper run --steps 20)
 set_tests_properties(cli.run_default_scene PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "summary after step 20.*kinetic energy.*max overlap.*max velocity")
 
+# One `viper` command offers the compute subcommands (libcompute/cli) and, with the viewer, the
+# screen's (viewer/cli), each registered from its own layer.
+add_test(NAME cli.help_lists_every_subcommand COMMAND viper --help)
+if(VIPER_BUILD_VIEWER)
+  set(expected_subcommands "info +List OpenCL.*run +Run a DEM or SPH scene.*view +Simulate")
+else()
+  set(expected_subcommands "info +List OpenCL.*run +Run a DEM or SPH scene")
+endif()
+set_tests_properties(cli.help_lists_every_subcommand PROPERTIES
+  PASS_REGULAR_EXPRESSION "${expected_subcommands}")
+
+# The first line of a run says where its frames go (or that none are written); the summary says
+# what was written where.
+add_test(NAME cli.run_says_first_where_frames_go
+         COMMAND viper run ${CMAKE_CURRENT_SOURCE_DIR}/data/small_scene.json --steps 10 --every 5
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/first-line-frames)
+set_tests_properties(cli.run_says_first_where_frames_go PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "^output: frames every 5 steps in [^\n]*first-line-frames/ as vtp \\(ParaView: [^\n]*first-line-frames/small.pvd\\)\n.*output +3 frames in [^\n]*first-line-frames/ \\(ParaView: ")
+add_test(NAME cli.run_says_first_that_no_frames_are_written
+         COMMAND viper run ${CMAKE_CURRENT_SOURCE_DIR}/data/small_scene.json --steps 1
+                 --checkpoint ${CMAKE_CURRENT_BINARY_DIR}/first-line.ckpt)
+set_tests_properties(cli.run_says_first_that_no_frames_are_written PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "^output: no frames \\(--out DIR --every K writes them\\); checkpoint [^\n]*first-line.ckpt at the end\n.*output +no frames; checkpoint [^\n]*first-line.ckpt")
+
+# A program the scene's simulator does not have is refused before any device work.
+add_test(NAME cli.run_refuses_a_program_of_another_simulator
+         COMMAND viper run ${PROJECT_SOURCE_DIR}/docs/examples/sph_dam_break.json --steps 1
+                 --program thesis)
+set_tests_properties(cli.run_refuses_a_program_of_another_simulator PROPERTIES
+  PASS_REGULAR_EXPRESSION "--program thesis: SPH scenes run the programs readable, fast")
+
 # A bad scene is refused naming the file, the JSON path and the reason.
 add_test(NAME cli.run_bad_scene_names_the_field
          COMMAND viper run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scene.json --steps 1)
