@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # setup.sh — set up a fresh Debian 12 machine, build viper, and run it or its tests.
 #
-#   ./setup.sh run [viper arguments]   install packages, build (release), run `viper`
-#                                      (default: `run`, the embedded default scene)
+#   ./setup.sh run [viper arguments]   install packages, build `viper` alone (release: no tests,
+#                                      no benchmarks), run it (default: `run`, the embedded scene)
 #   ./setup.sh test                    install packages, build with -Werror (ci preset) and
 #                                      with ASan+UBSan (asan preset), run every test in both
 #   ./setup.sh deps                    only install the Debian packages (as root)
@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-# Debian packages the build, the tests and the viper command need (TOOLCHAIN.md).
+# Debian packages the build, the tests and the viper command need (docs/building.md).
 PACKAGES=(
   cmake ninja-build g++ git pkg-config
   pocl-opencl-icd ocl-icd-opencl-dev opencl-clhpp-headers opencl-c-headers clinfo
@@ -41,10 +41,14 @@ install_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
 }
 
+# build PRESET [TARGET...]: configure and build the preset (only TARGETs, if given).
 build() {
   local preset="$1"
+  shift
+  local targets=()
+  if [ $# -gt 0 ]; then targets=(--target "$@"); fi
   cmake --preset "$preset" >/dev/null
-  cmake --build --preset "$preset" --parallel "$(nproc)"
+  cmake --build --preset "$preset" --parallel "$(nproc)" "${targets[@]}"
 }
 
 # Kernels compiled by PoCL are cached here instead of the shared ~/.cache/pocl.
@@ -63,7 +67,7 @@ case "$command" in
     ;;
   run)
     install_deps
-    build release
+    build release viper  # the tests and benchmarks are the test command's to build
     if [ $# -eq 0 ]; then set -- run; fi
     exec build/release/bin/viper "$@"
     ;;

@@ -1,7 +1,7 @@
 # viper_add_library(<target> EXPORT_NAME <name> FOLDERS <dir>... [SOURCES <extra>...]
 #                   [PUBLIC_LIBS <lib>...] [PRIVATE_LIBS <lib>...])
 #
-# One library per layer (SPEC.md): its sources are the *.cpp files of the given folders, its
+# One library per layer (docs/architecture.md): its sources are the *.cpp files of the given folders, its
 # public headers the *.hpp files there (installed under include/viper/<path>, private detail/
 # headers excepted). Exported as viper::<EXPORT_NAME>.
 function(viper_add_library target)

@@ -3,7 +3,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# PoCL caches compiled kernels; keep that cache inside the build tree (TOOLCHAIN.md).
+# PoCL caches compiled kernels; keep that cache inside the build tree (docs/building.md).
 # (One variable only: a list here would be split into separate test properties. Sanitizer
 # options are compiled into the tests, see support/sanitizer_defaults.cpp.)
 set(VIPER_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache")

@@ -1,4 +1,4 @@
-# viper::viewer — the GLFW/OpenGL 3.3 viewer (layer 5, SPEC.md: nothing below includes it).
+# viper::viewer — the GLFW/OpenGL 3.3 viewer (layer 5 of docs/architecture.md: nothing below includes it).
 # Shaders are files under shaders/, embedded at build time like the OpenCL kernels.
 find_package(OpenGL REQUIRED)
 find_package(GLEW REQUIRED)

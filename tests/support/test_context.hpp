@@ -1,6 +1,6 @@
 // test_context.hpp — one OpenCL context shared by the tests of one executable.
 //
-// Creating a context and building kernels is slow on PoCL (TOOLCHAIN.md), so tests reuse one
+// Creating a context and building kernels is slow on PoCL (docs/building.md), so tests reuse one
 // profiling-enabled context on the device VIPER_DEVICE selects (default: first GPU, else CPU).
 #pragma once
 

@@ -15,8 +15,8 @@
 //     (ω_0² − 2β²) sin(ω_d t) + 2βω_d cos(ω_d t) = 0,
 // whose root with ξ > 0, i.e. ω_d t in (0, π), is
 //     t_f = [π − atan2(2βω_d, ω_0² − 2β²)]/ω_d
-// (PHYSICS.md writes atan(2βω_d/(ω_0² − 2β²)); atan2 keeps the branch for ζ > 1/√2 where the
-// denominator is negative). Afterwards ξ̇ stays ξ̇(t_f) < 0 and k ξ + c ξ̇ only decreases, so the
+// (docs/physics.md; atan2 rather than atan(2βω_d/(ω_0² − 2β²)) keeps the branch for ζ > 1/√2,
+// where the denominator is negative). Afterwards ξ̇ stays ξ̇(t_f) < 0 and k ξ + c ξ̇ only decreases, so the
 // bodies separate force-free with e = −ξ̇(t_f)/v_0 (Schwager & Pöschel, Phys. Rev. E 78, 051304,
 // 2008). The overlap at t_f is ξ(t_f) = −(c/k) ξ̇(t_f) > 0.
 //

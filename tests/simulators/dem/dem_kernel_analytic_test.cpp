@@ -1,4 +1,4 @@
-// Specification: the OpenCL DEM kernels meet the analytic checks of PHYSICS.md — collisions
+// Specification: the OpenCL DEM kernels meet the analytic checks of docs/physics.md — collisions
 // against the exact clamped damped oscillator, sliding → rolling at 5/7 v_0, momentum and
 // energy conservation — with the bodies near the origin and far from it (|x| = 1000, where
 // plain float32 positions would fail).

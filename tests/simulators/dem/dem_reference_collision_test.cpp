@@ -1,8 +1,8 @@
 // dem_reference_collision_test.cpp — head-on and wall collisions of the CPU reference against
-// the exact clamped damped oscillator (dem_analytic.hpp; PHYSICS.md "Analytic checks").
+// the exact clamped damped oscillator (dem_analytic.hpp; docs/physics.md "Exact solutions").
 //
 // Measurement. First touch is placed at t_0 = 4.5 Δt (half a step, where the damper's switch-on
-// impulse error c v_0 Δt (φ − ½) vanishes; PHYSICS.md). After the force ends the bodies move
+// impulse error c v_0 Δt (φ − ½) vanishes; docs/physics.md). After the force ends the bodies move
 // force-free, and for the clamped law ξ(t) = ξ̇_f (t − t_f − c/k) there (ξ(t_f) = −(c/k) ξ̇_f).
 // So from the state at the end, T = (4 + 2N) Δt ≈ t_0 + 2 t_f (N steps per contact):
 // e = −ξ̇_f/v_0 and t_f = T − c/k − ξ(T)/ξ̇_f − t_0, no interpolation between steps.

@@ -1,4 +1,4 @@
-// dem_reference_rolling_test.cpp — sliding → rolling of a sphere on a floor (PHYSICS.md).
+// dem_reference_rolling_test.cpp — sliding → rolling of a sphere on a floor (docs/physics.md).
 //
 // Scene (dem_scenarios.hpp sliding_sphere): R = 0.5 m, m = 1 kg, k = 1e5 N/m, μ = 0.3,
 // v_0 = 1 m/s, no spin, g = 9.81; Δt = (π/ω_0)/50 ≈ 1.99e-4 s; c_t = 718 N·s/m so the Coulomb
