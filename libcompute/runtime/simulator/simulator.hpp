@@ -210,7 +210,6 @@ class Simulator {
     Mode mode_ = Mode::Paused;
     std::uint64_t steps_left_ = 0;
     bool device_work_pending_ = false;
-    bool stop_requested_by_command_ = false;
 
     // Shared state. The counters are written under state_mutex_ so waiters miss no change.
     std::thread thread_;  // touched only by the owning thread (start_thread/stop)
