@@ -6,7 +6,7 @@
  * work-item owns VW (8 or 16) consecutive spheres, each lane of a floatVW one sphere, and the
  * device state is a structure of arrays (one float array per component). One kernel per step:
  *
- *   fast_step:  reads P(n+1) = (x(n+1), v(n+1/2), w(n+1/2)) of all spheres and q(n), and
+ *   dem_fast_step: reads P(n+1) = (x(n+1), v(n+1/2), w(n+1/2)) of all spheres and q(n), and
  *     1. F, T = contacts at x(n+1) (neighbours, then the group's walls) + m g + F_ext
  *     2. v(n+1) = v(n+1/2) + dt/2 F/m, w likewise                      (step 6 of step n+1)
  *     3. guards on x(n+1), v(n+1), max_overlap                         ("check for failures")
@@ -14,7 +14,8 @@
  *     5. the skin rule on x(n+2): sets the rebuild flag
  *     6. q(n+1) = rot(w(n+1/2) dt) q(n), in place                      (step 1 of step n+1)
  *   and writes P(n+2) to the other buffer of a ping-pong pair. F, T and max_overlap stay in
- *   registers; fast_step with forces_only evaluates step 1 again on P(n+1) for fast_exit.
+ *   registers; dem_fast_step with forces_only evaluates step 1 again on P(n+1) for
+ *   dem_fast_leave.
  *
  * The operations and their order are those of kernels/dem/dem.cl, contact_model.h and
  * integrators/velocity_verlet.cl per component, with FP_CONTRACT OFF, so a lane computes what
@@ -23,13 +24,13 @@
  * j), then its group's walls in ascending order: a gather, no atomics, repeatable bit for bit.
  * Lanes without a contact are masked (select), never branched on. Neighbours are loaded either
  * by offset lists (one vector load per array and offset d = j - i shared by the group: spheres
- * in spatial order) or lane by lane from the per-lane lists (fast_group_offsets decides per
+ * in spatial order) or lane by lane from the per-lane lists (dem_fast_group_offsets decides per
  * group). Walls are a short per-group list (walls a lane can reach before the next rebuild),
  * made with the neighbour lists, so the six walls of a box cost nothing inside.
  *
- * fast_enter converts the data model's float4 arrays (state after step n) into P(n+1);
- * fast_exit converts P(n+1) and the result back (state after step n+1); fast_prepare_lists
- * writes the positions the broad phase reads and the group wall lists.
+ * dem_fast_enter converts the data model's float4 arrays (state after step n) into P(n+1);
+ * dem_fast_leave converts P(n+1) and the result back (state after step n+1);
+ * dem_fast_prepare_lists writes the positions the broad phase reads and the group wall lists.
  * Layout: see AT() below; padding lanes have zero radius, zero dt/2m and never touch anything.
  * Host driver: libcompute/simulators/dem/dem_fast_step.hpp. Reference: the thesis program
  * (dem.cl, velocity_verlet.cl) and libcompute/simulators/dem/dem_reference.hpp.
@@ -110,13 +111,14 @@ static inline void add_contacts(vfloat nx, vfloat ny, vfloat nz, vfloat overlap,
 /* P(n+1) of sphere i from the data model's state after step n (docs/dem.md step 1, exactly as
  * verlet_advance_positions and verlet_advance_rotations), and its constant properties.
  * Padding (count <= i < rounded count): zeros, with dt/2m = dt/2I = 0 so it never moves. */
-__kernel void fast_enter(__global const float4* position, __global const float4* position_low,
-                         __global const float4* velocity, __global const float4* angular_velocity,
-                         __global const float4* orientation, __global const float4* force,
-                         __global const float4* torque, __global const float* mass,
-                         __global const float* radius, __global float* state,
-                         __global float* orientations, __global float* properties, const float dt,
-                         const uint count, const uint pitch) {
+__kernel void dem_fast_enter(__global const float4* position, __global const float4* position_low,
+                             __global const float4* velocity,
+                             __global const float4* angular_velocity,
+                             __global const float4* orientation, __global const float4* force,
+                             __global const float4* torque, __global const float* mass,
+                             __global const float* radius, __global float* state,
+                             __global float* orientations, __global float* properties,
+                             const float dt, const uint count, const uint pitch) {
     const uint i = get_global_id(0);
     if (i >= pitch - 2 * VW)
         return;
@@ -152,13 +154,13 @@ __kernel void fast_enter(__global const float4* position, __global const float4*
 
 /* The data model's state after step n+1 from P(n+1) and the forces at x(n+1) (docs/dem.md
  * step 6, as verlet_advance_velocities). Writes every attribute the thesis program writes. */
-__kernel void fast_exit(__global const float* state, __global const float* orientations,
-                        __global const float* properties, __global const float* result,
-                        __global float4* position, __global float4* position_low,
-                        __global float4* velocity, __global float4* angular_velocity,
-                        __global float4* orientation, __global float4* force,
-                        __global float4* torque, __global float* max_overlap, const uint count,
-                        const uint pitch) {
+__kernel void dem_fast_leave(__global const float* state, __global const float* orientations,
+                             __global const float* properties, __global const float* result,
+                             __global float4* position, __global float4* position_low,
+                             __global float4* velocity, __global float4* angular_velocity,
+                             __global float4* orientation, __global float4* force,
+                             __global float4* torque, __global float* max_overlap, const uint count,
+                             const uint pitch) {
     const uint i = get_global_id(0);
     if (i >= count)
         return;
@@ -189,12 +191,12 @@ __kernel void fast_exit(__global const float* state, __global const float* orien
  *   a displacement of skin/2 no other wall can touch a lane before the next build.
  *   group_walls[g * (wall_count + 1)] is the count, the indices follow in ascending order.
  * Positions only: the broad phase runs after this kernel. */
-__kernel void fast_prepare_lists(__global const float* state, __global const float* properties,
-                                 __global float4* position, __global float4* position_low,
-                                 __global float* built, __global const float4* wall_point,
-                                 __global const float4* wall_normal, __global uint* group_walls,
-                                 const uint wall_count, const float skin, const uint count,
-                                 const uint pitch) {
+__kernel void dem_fast_prepare_lists(__global const float* state, __global const float* properties,
+                                     __global float4* position, __global float4* position_low,
+                                     __global float* built, __global const float4* wall_point,
+                                     __global const float4* wall_normal, __global uint* group_walls,
+                                     const uint wall_count, const float skin, const uint count,
+                                     const uint pitch) {
     const uint g = get_global_id(0);
     if (g * VW >= pitch - 2 * VW)
         return;
@@ -234,10 +236,10 @@ __kernel void fast_prepare_lists(__global const float* state, __global const flo
  * j = i + d. When the spheres are stored in spatial order (lattices, generated packings) a
  * group has few distinct offsets and the step loads neighbours with one contiguous vector load
  * per array instead of VW scalar loads. More than twice the longest list: GATHER_LISTS. */
-__kernel void fast_group_offsets(__global const uint* neighbour_counts,
-                                 __global const uint* neighbours, const uint neighbour_capacity,
-                                 __global uint* group_offsets, const uint offset_capacity,
-                                 const uint count, const uint pitch) {
+__kernel void dem_fast_group_offsets(__global const uint* neighbour_counts,
+                                     __global const uint* neighbours, const uint neighbour_capacity,
+                                     __global uint* group_offsets, const uint offset_capacity,
+                                     const uint count, const uint pitch) {
     const uint g = get_global_id(0);
     if (g * VW >= pitch - 2 * VW)
         return;
@@ -344,7 +346,7 @@ static inline void sphere_contacts(const lanes_state* s, vint listed, int ordere
                  s->vz - NEIGHBOUR(state, S_VZ), s->sx + rj * NEIGHBOUR(state, S_WX),
                  s->sy + rj * NEIGHBOUR(state, S_WY), s->sz + rj * NEIGHBOUR(state, S_WZ), s->r, kn,
                  cn, ct, mu, active, fx, fy, fz, tx, ty, tz);
-    /* max_overlap; see worst_floor in fast_step */
+    /* max_overlap; see worst_floor in dem_fast_step */
     const vfloat smaller = fmin(s->r, rj);
     if (worst_floor < 0.0f || any_lane(active & (overlap > worst_floor * smaller)))
         *worst = select(*worst, fmax(*worst, overlap / smaller), active);
@@ -352,19 +354,19 @@ static inline void sphere_contacts(const lanes_state* s, vint listed, int ordere
 #undef NEIGHBOUR
 
 /* One step, per group of VW spheres (see the top of the file). forces_only: only step 1, with
- * F, T and max_overlap written to `result` (for fast_exit); nothing else is touched. */
-__kernel void fast_step(__global const float* state, __global float* next_state,
-                        __global float* orientations, __global const float* properties,
-                        __global const uint* material, __global const uint* neighbour_counts,
-                        __global const uint* neighbours, const uint neighbour_capacity,
-                        __global const uint* group_offsets, const uint offset_capacity,
-                        __global const float4* wall_point, __global const float4* wall_normal,
-                        __global const uint* wall_material, __global const uint* group_walls,
-                        __global const float4* pairs, __global float* result, __global float* built,
-                        __global uint* statuses, const uint slot, const vp_dem_params params,
-                        const float4 domain_min, const float4 domain_max,
-                        const float max_overlap_ratio, const float half_skin, const uint pitch,
-                        const int forces_only) {
+ * F, T and max_overlap written to `result` (for dem_fast_leave); nothing else is touched. */
+__kernel void dem_fast_step(__global const float* state, __global float* next_state,
+                            __global float* orientations, __global const float* properties,
+                            __global const uint* material, __global const uint* neighbour_counts,
+                            __global const uint* neighbours, const uint neighbour_capacity,
+                            __global const uint* group_offsets, const uint offset_capacity,
+                            __global const float4* wall_point, __global const float4* wall_normal,
+                            __global const uint* wall_material, __global const uint* group_walls,
+                            __global const float4* pairs, __global float* result,
+                            __global float* built, __global uint* statuses, const uint slot,
+                            const vp_dem_params params, const float4 domain_min,
+                            const float4 domain_max, const float max_overlap_ratio,
+                            const float half_skin, const uint pitch, const int forces_only) {
     const uint g = get_global_id(0);
     if (g * VW >= pitch - 2 * VW)
         return;
@@ -467,8 +469,8 @@ __kernel void fast_step(__global const float* state, __global float* next_state,
     fy = fy + (m * params.gravity.y + params.external_force.y);
     fz = fz + (m * params.gravity.z + params.external_force.z);
     if (forces_only) {
-        /* F(n+1), T(n+1), max_overlap for fast_exit: recomputed from P(n+1) when the state goes
-         * back to the data model, so the steps themselves never store them. */
+        /* F(n+1), T(n+1), max_overlap for dem_fast_leave: recomputed from P(n+1) when the state
+         * goes back to the data model, so the steps themselves never store them. */
         STOREV(fx, result, R_FX);
         STOREV(fy, result, R_FY);
         STOREV(fz, result, R_FZ);

@@ -34,11 +34,11 @@ DemFastStep::DemFastStep(ComputeContext& context, unsigned width)
     BuildOptions options;
     options.defines.push_back({"VW", std::to_string(width)});
     const auto program = kernels.build_program("dem/dem_fast_step.cl", options);
-    enter_ = kernels.create_kernel(program, "fast_enter");
-    exit_ = kernels.create_kernel(program, "fast_exit");
-    prepare_ = kernels.create_kernel(program, "fast_prepare_lists");
-    offsets_ = kernels.create_kernel(program, "fast_group_offsets");
-    step_ = kernels.create_kernel(program, "fast_step");
+    enter_ = kernels.create_kernel(program, "dem_fast_enter");
+    exit_ = kernels.create_kernel(program, "dem_fast_leave");
+    prepare_ = kernels.create_kernel(program, "dem_fast_prepare_lists");
+    offsets_ = kernels.create_kernel(program, "dem_fast_group_offsets");
+    step_ = kernels.create_kernel(program, "dem_fast_step");
     status_ = context.buffers().create("dem fast status", 8 * sizeof(vp_uint));  // two slots
 }
 
