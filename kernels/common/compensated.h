@@ -1,23 +1,41 @@
 /* compensated.h — positions as compensated float pairs (docs/dem.md, "Position precision").
  *
  * A centre is hi + lo with |lo| <= ulp(hi)/2. Adding a displacement with TwoSum (Knuth, TAOCP
- * vol. 2, 4.2.2) keeps the rounding error of every step in lo instead of losing it, so a sphere
- * at x = 1000 (float spacing 6.1e-5) still moves by the 1e-7 steps a stiff contact needs.
- * Requires IEEE evaluation: build without -cl-fast-relaxed-math / -cl-unsafe-math-optimizations,
- * which would simplify (hi - (s - b)) to 0. FP_CONTRACT is off so no fma changes the rounding. */
+ * vol. 2, 4.2.2, Theorem B; Møller 1965) keeps the rounding error of every step in lo instead of
+ * losing it, so a sphere at x = 1000 (float spacing 6.1e-5) still moves by the 1e-7 steps a stiff
+ * contact needs. Requires IEEE evaluation: build without -cl-fast-relaxed-math /
+ * -cl-unsafe-math-optimizations, which would simplify (hi - (s - b)) to 0.
+ *
+ * FP_CONTRACT is off for every program that includes this header. TwoSum itself has no product
+ * to fuse, but the increment dt v + lo and the kick v + (dt/2m) F do: fused, they round once
+ * instead of twice, and the result is no longer the one of the CPU references
+ * (integrators/compensated_sum.hpp, velocity_verlet_reference.hpp), which PoCL would otherwise
+ * produce (it contracts a * b + c to an fma by default on CPUs with FMA). The DEM programs also
+ * rely on it to agree with each other bit for bit (kernels/dem/dem_fast_step.cl). */
 #ifndef VIPER_KERNELS_COMMON_COMPENSATED_H
 #define VIPER_KERNELS_COMMON_COMPENSATED_H
 
 #pragma OPENCL FP_CONTRACT OFF
 
-/* (hi, lo) += d, component-wise; the w components are left at 0. */
+/* (hi, lo) += d in the float type T, scalar or vector, lane by lane: y = d + lo, then TwoSum of
+ * hi and y, so that hi + lo gains y exactly. hi and lo are variables; d is evaluated once, before
+ * they change. A macro because OpenCL C 1.2 has no overloading, and the fast programs' lanes
+ * cannot be passed to a function by value (common/lanes.h). */
+#define COMPENSATED_ADD(T, hi, lo, d)                                                      \
+    {                                                                                      \
+        const T compensated_y = (d) + (lo);                                                \
+        const T compensated_s = (hi) + compensated_y;                                      \
+        const T compensated_b = compensated_s - (hi);                                      \
+        (lo) = ((hi) - (compensated_s - compensated_b)) + (compensated_y - compensated_b); \
+        (hi) = compensated_s;                                                              \
+    }
+
+/* (hi, lo) += d for the xyz of a float4 centre; the w components are left at 0. */
 inline void compensated_add(float4* hi, float4* lo, float4 d) {
-    const float4 y = d + *lo;
-    const float4 s = *hi + y;
-    const float4 b = s - *hi;
-    const float4 e = (*hi - (s - b)) + (y - b);
-    *hi = (float4)(s.xyz, 0.0f);
-    *lo = (float4)(e.xyz, 0.0f);
+    float4 h = *hi, l = *lo;
+    COMPENSATED_ADD(float4, h, l, d)
+    *hi = (float4)(h.xyz, 0.0f);
+    *lo = (float4)(l.xyz, 0.0f);
 }
 
 /* (hi_a + lo_a) - (hi_b + lo_b) for nearby points: hi_a - hi_b is exact (Sterbenz) when the

@@ -69,19 +69,29 @@ enum { B_HX, B_HY, B_HZ, B_LX, B_LY, B_LZ, B_TRAVEL, BUILT_ARRAYS };
  * VW-element margins on both sides keep the vector loads at first + d of the offset lists
  * (below) inside the buffer; only listed lanes use what they load. */
 #define AT(a, i) ((size_t)(a)*pitch + (size_t)(VW + (int)(i)))
-#define LOADV(buffer, array) VLOAD(0, (buffer) + AT(array, first))
-#define STOREV(value, buffer, array) VSTORE((value), 0, (buffer) + AT(array, first))
+#define LOADV(buffer, array) VLOAD((buffer) + AT(array, first))
+#define STOREV(value, buffer, array) VSTORE((value), (buffer) + AT(array, first))
 /* group_offsets[g]: count of offset entries, or GATHER_LISTS: use the per-lane lists */
 #define GATHER_LISTS 0xFFFFFFFFu
 
-/* contact_model.h's add_contact, per lane, for the lanes in `active` (others unchanged). */
-static inline void add_contacts(vfloat nx, vfloat ny, vfloat nz, vfloat overlap, vfloat vx,
-                                vfloat vy, vfloat vz, vfloat lx, vfloat ly, vfloat lz,
-                                vfloat radius_i, vfloat kn, vfloat cn, vfloat ct, vfloat mu,
-                                vint active, vfloat* fx, vfloat* fy, vfloat* fz, vfloat* tx,
-                                vfloat* ty, vfloat* tz) {
+/* One contact per lane: the operands of contact_model.h's add_contact. */
+typedef struct {
+    vfloat nx, ny, nz, overlap; /* unit normal from j to i, overlap */
+    vfloat vx, vy, vz;          /* v_i - v_j */
+    vfloat lx, ly, lz;          /* the lever R_i w_i + R_j w_j */
+    vfloat kn, cn, ct, mu;      /* the pair's parameters */
+    vint active;                /* the lanes it is added to */
+} lanes_contact;
+
+/* contact_model.h's add_contact, per lane, for the lanes in c->active (others unchanged). */
+static inline void add_contacts(const lanes_contact* c, const vfloat* radius, vfloat* fx,
+                                vfloat* fy, vfloat* fz, vfloat* tx, vfloat* ty, vfloat* tz) {
+    const vfloat nx = c->nx, ny = c->ny, nz = c->nz, overlap = c->overlap;
+    const vfloat vx = c->vx, vy = c->vy, vz = c->vz, lx = c->lx, ly = c->ly, lz = c->lz;
+    const vfloat kn = c->kn, cn = c->cn, ct = c->ct, mu = c->mu, radius_i = *radius;
+    const vint active = c->active;
     const vfloat normal_speed = vx * nx + vy * ny + vz * nz;
-    const vfloat normal_force = fmax((vfloat)(0.0f), kn * overlap - cn * normal_speed);
+    const vfloat normal_force = VFMAX((vfloat)(0.0f), kn * overlap - cn * normal_speed);
     /* slip = v_rel - normal_speed n - lever x n */
     const vfloat sx = (vx - normal_speed * nx) - (ly * nz - lz * ny);
     const vfloat sy = (vy - normal_speed * ny) - (lz * nx - lx * nz);
@@ -92,20 +102,20 @@ static inline void add_contacts(vfloat nx, vfloat ny, vfloat nz, vfloat overlap,
     const vfloat slip_squared = sx * sx + sy * sy + sz * sz;
     vfloat gx = (vfloat)(0.0f), gy = (vfloat)(0.0f), gz = (vfloat)(0.0f);
     if (any_lane(active & (slip_squared > 0.0f))) {
-        const vfloat slip_speed = sqrt(slip_squared);
-        const vfloat scale = (-fmin(ct * slip_speed, mu * normal_force)) / slip_speed;
+        const vfloat slip_speed = VSQRT(slip_squared);
+        const vfloat scale = (-VFMIN(ct * slip_speed, mu * normal_force)) / slip_speed;
         const vint slipping = slip_speed > 0.0f;
-        gx = select((vfloat)(0.0f), scale * sx, slipping);
-        gy = select((vfloat)(0.0f), scale * sy, slipping);
-        gz = select((vfloat)(0.0f), scale * sz, slipping);
+        gx = slipping ? scale * sx : (vfloat)(0.0f);
+        gy = slipping ? scale * sy : (vfloat)(0.0f);
+        gz = slipping ? scale * sz : (vfloat)(0.0f);
     }
-    *fx = select(*fx, *fx + (normal_force * nx + gx), active);
-    *fy = select(*fy, *fy + (normal_force * ny + gy), active);
-    *fz = select(*fz, *fz + (normal_force * nz + gz), active);
+    *fx = active ? *fx + (normal_force * nx + gx) : *fx;
+    *fy = active ? *fy + (normal_force * ny + gy) : *fy;
+    *fz = active ? *fz + (normal_force * nz + gz) : *fz;
     /* torque -= R_i n x tangential */
-    *tx = select(*tx, *tx - radius_i * (ny * gz - nz * gy), active);
-    *ty = select(*ty, *ty - radius_i * (nz * gx - nx * gz), active);
-    *tz = select(*tz, *tz - radius_i * (nx * gy - ny * gx), active);
+    *tx = active ? *tx - radius_i * (ny * gz - nz * gy) : *tx;
+    *ty = active ? *ty - radius_i * (nz * gx - nx * gz) : *ty;
+    *tz = active ? *tz - radius_i * (nx * gy - ny * gx) : *tz;
 }
 
 /* P(n+1) of sphere i from the data model's state after step n (docs/dem.md step 1, exactly as
@@ -298,22 +308,32 @@ typedef struct {
     vuint pair_row; /* material * material_count */
 } lanes_state;
 
+/* One place of the lanes' neighbour lists. */
+typedef struct {
+    vint listed; /* the lanes whose lists have an entry there */
+    vuint lanes; /* per-lane form: the neighbours' indices + VW (as AT() counts) */
+    int j;       /* offset form: lane 0's neighbour */
+} lanes_place;
+
 /* Element `array` of the group's neighbours at one list place: the offset form loads lanes
  * j .. j + VW - 1 with one vector load (j: lane 0's neighbour), the per-lane form gathers at
  * `lanes` (neighbour indices + VW, as AT() counts). `ordered` is the same for a whole group. */
 #define NEIGHBOUR(buffer, array) \
-    (ordered ? VLOAD(0, (buffer) + AT(array, j)) : GATHER((buffer), lanes + (uint)(array)*pitch))
+    (ordered ? VLOAD((buffer) + AT(array, j)) : GATHER((buffer), lanes + (uint)(array)*pitch))
 
 /* Per lane, the contact with its neighbour at one list place (see NEIGHBOUR), for the lanes in
  * `listed`: dem.cl's gather_sphere_contacts body, operation for operation. Called from one
  * place only, so that the compiler inlines it, and loading the neighbours' velocities only
  * when some lane touches. */
-static inline void sphere_contacts(const lanes_state* s, vint listed, int ordered, int j,
-                                   vuint lanes, __global const float* state,
-                                   __global const float* properties, __global const uint* material,
-                                   uint pitch, __global const float4* pairs, int one_material,
+static inline void sphere_contacts(const lanes_state* s, const lanes_place* place, int ordered,
+                                   __global const float* state, __global const float* properties,
+                                   __global const uint* material, uint pitch,
+                                   __global const float4* pairs, int one_material,
                                    float worst_floor, vfloat* fx, vfloat* fy, vfloat* fz,
                                    vfloat* tx, vfloat* ty, vfloat* tz, vfloat* worst) {
+    const vint listed = place->listed;
+    const vuint lanes = place->lanes;
+    const int j = place->j;
     const vfloat dx = (s->hx - NEIGHBOUR(state, S_HX)) + (s->lx - NEIGHBOUR(state, S_LX));
     const vfloat dy = (s->hy - NEIGHBOUR(state, S_HY)) + (s->ly - NEIGHBOUR(state, S_LY));
     const vfloat dz = (s->hz - NEIGHBOUR(state, S_HZ)) + (s->lz - NEIGHBOUR(state, S_LZ));
@@ -324,7 +344,7 @@ static inline void sphere_contacts(const lanes_state* s, vint listed, int ordere
      * the roundings); most listed neighbours are not touching. */
     if (!any_lane(listed & (squared < reach * reach * 1.0001f)))
         return;
-    const vfloat distance = sqrt(squared);
+    const vfloat distance = VSQRT(squared);
     const vfloat overlap = reach - distance;
     const vint active = listed & (overlap > 0.0f) & (distance != 0.0f);
     if (!any_lane(active))
@@ -334,22 +354,32 @@ static inline void sphere_contacts(const lanes_state* s, vint listed, int ordere
         const float4 p = pairs[0];
         kn = (vfloat)(p.x), cn = (vfloat)(p.y), ct = (vfloat)(p.z), mu = (vfloat)(p.w);
     } else {
-        const vuint material_j =
-            ordered ? VLOAD(0, material + (VW + j)) : GATHER_U(material, lanes);
+        const vuint material_j = ordered ? VLOAD_U(material + (VW + j)) : GATHER_U(material, lanes);
         const vuint p = s->pair_row + material_j;
         kn = GATHER_FIELD(pairs, p, x), cn = GATHER_FIELD(pairs, p, y);
         ct = GATHER_FIELD(pairs, p, z), mu = GATHER_FIELD(pairs, p, w);
     }
     /* the lever R_i w_i + R_j w_j: each product as the contact model forms it */
-    add_contacts(dx / distance, dy / distance, dz / distance, overlap,
-                 s->vx - NEIGHBOUR(state, S_VX), s->vy - NEIGHBOUR(state, S_VY),
-                 s->vz - NEIGHBOUR(state, S_VZ), s->sx + rj * NEIGHBOUR(state, S_WX),
-                 s->sy + rj * NEIGHBOUR(state, S_WY), s->sz + rj * NEIGHBOUR(state, S_WZ), s->r, kn,
-                 cn, ct, mu, active, fx, fy, fz, tx, ty, tz);
+    const lanes_contact contact = {dx / distance,
+                                   dy / distance,
+                                   dz / distance,
+                                   overlap,
+                                   s->vx - NEIGHBOUR(state, S_VX),
+                                   s->vy - NEIGHBOUR(state, S_VY),
+                                   s->vz - NEIGHBOUR(state, S_VZ),
+                                   s->sx + rj * NEIGHBOUR(state, S_WX),
+                                   s->sy + rj * NEIGHBOUR(state, S_WY),
+                                   s->sz + rj * NEIGHBOUR(state, S_WZ),
+                                   kn,
+                                   cn,
+                                   ct,
+                                   mu,
+                                   active};
+    add_contacts(&contact, &s->r, fx, fy, fz, tx, ty, tz);
     /* max_overlap; see worst_floor in dem_fast_step */
-    const vfloat smaller = fmin(s->r, rj);
+    const vfloat smaller = VFMIN(s->r, rj);
     if (worst_floor < 0.0f || any_lane(active & (overlap > worst_floor * smaller)))
-        *worst = select(*worst, fmax(*worst, overlap / smaller), active);
+        *worst = active ? VFMAX(*worst, overlap / smaller) : *worst;
 }
 #undef NEIGHBOUR
 
@@ -390,7 +420,7 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
      * own here, its neighbours' in sphere_contacts from their loaded R and w) */
     const vfloat wx = LOADV(state, S_WX), wy = LOADV(state, S_WY), wz = LOADV(state, S_WZ);
     s.sx = s.r * wx, s.sy = s.r * wy, s.sz = s.r * wz;
-    s.pair_row = VLOAD(0, material + VW + first) * params.material_count;
+    s.pair_row = VLOAD_U(material + VW + first) * params.material_count;
 
     vfloat fx = (vfloat)(0.0f), fy = (vfloat)(0.0f), fz = (vfloat)(0.0f);
     vfloat tx = (vfloat)(0.0f), ty = (vfloat)(0.0f), tz = (vfloat)(0.0f);
@@ -413,26 +443,25 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
     vuint counts = (vuint)(0), row = (vuint)(0);
     uint places = ordered ? offset_count : 0;
     if (!ordered) {
-        counts = select((vuint)(0),
-                        min(GATHER_U(neighbour_counts, min(self, (vuint)(count - 1))),
-                            (vuint)(neighbour_capacity)),
-                        convert_vuint(live));
+        const vuint clamped = VMIN_U(self, (vuint)(count - 1));
+        counts = live ? VMIN_U(GATHER_U(neighbour_counts, clamped), (vuint)(neighbour_capacity))
+                      : (vuint)(0);
         places = max_lane(counts);
         row = self * neighbour_capacity;
     }
     for (uint e = 0; e < places; ++e) {
-        vint listed;
-        int j = 0;
-        vuint lanes = (vuint)(0);
+        lanes_place place;
+        place.j = 0;
+        place.lanes = (vuint)(0);
         if (ordered) {
-            j = (int)first + as_int(offsets[1 + 2 * e]); /* lane 0's, >= 1 - VW */
-            listed = (((vuint)(offsets[2 + 2 * e]) >> LANE_IDS) & 1u) != 0u;
+            place.j = (int)first + as_int(offsets[1 + 2 * e]); /* lane 0's, >= 1 - VW */
+            place.listed = (((vuint)(offsets[2 + 2 * e]) >> LANE_IDS) & 1u) != 0u;
         } else {
-            listed = (vuint)(e) < counts;
-            const vuint entry = select((vuint)(0), row + e, convert_vuint(listed));
-            lanes = select(self, GATHER_U(neighbours, entry), convert_vuint(listed)) + VW;
+            place.listed = (vuint)(e) < counts;
+            const vuint entry = place.listed ? row + e : (vuint)(0);
+            place.lanes = (place.listed ? GATHER_U(neighbours, entry) : self) + VW;
         }
-        sphere_contacts(&s, listed, ordered, j, lanes, state, properties, material, pitch, pairs,
+        sphere_contacts(&s, &place, ordered, state, properties, material, pitch, pairs,
                         one_material, worst_floor, &fx, &fy, &fz, &tx, &ty, &tz, &worst);
     }
 
@@ -457,10 +486,13 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
             kn = GATHER_FIELD(pairs, pi, x), cn = GATHER_FIELD(pairs, pi, y);
             ct = GATHER_FIELD(pairs, pi, z), mu = GATHER_FIELD(pairs, pi, w);
         }
-        add_contacts((vfloat)(n.x), (vfloat)(n.y), (vfloat)(n.z), overlap, s.vx, s.vy, s.vz, s.sx,
-                     s.sy, s.sz, s.r, kn, cn, ct, mu, active, &fx, &fy, &fz, &tx, &ty, &tz);
+        const lanes_contact contact = {
+            (vfloat)(n.x), (vfloat)(n.y), (vfloat)(n.z), overlap, s.vx, s.vy, s.vz,
+            s.sx,          s.sy,          s.sz,          kn,      cn,   ct,   mu,
+            active};
+        add_contacts(&contact, &s.r, &fx, &fy, &fz, &tx, &ty, &tz);
         if (worst_floor < 0.0f || any_lane(active & (overlap > worst_floor * s.r)))
-            worst = select(worst, fmax(worst, overlap / s.r), active);
+            worst = active ? VFMAX(worst, overlap / s.r) : worst;
     }
 
     /* ---- m g + F_ext, then the closing half kick of step n+1 ---- */
@@ -488,13 +520,13 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
     /* ---- guards on step n+1 (dem_check) ---- */
     {
         const vfloat xx = s.hx + s.lx, xy = s.hy + s.ly, xz = s.hz + s.lz;
-        const vint finite = isfinite(xx) & isfinite(xy) & isfinite(xz) & isfinite(v1x) &
-                            isfinite(v1y) & isfinite(v1z);
+        const vint finite = VISFINITE(xx) & VISFINITE(xy) & VISFINITE(xz) & VISFINITE(v1x) &
+                            VISFINITE(v1y) & VISFINITE(v1z);
         const vint failed = live & (!finite | (worst > max_overlap_ratio));
         if (any_lane(failed)) {
             int failed_lanes[VW], finite_lanes[VW];
-            VSTORE(failed, 0, failed_lanes);
-            VSTORE(finite, 0, finite_lanes);
+            VSTORE(failed, failed_lanes);
+            VSTORE(finite, finite_lanes);
             for (uint l = 0; l < VW; ++l) {
                 if (!failed_lanes[l])
                     continue;
@@ -507,7 +539,7 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
                     (xx > domain_max.x) | (xy > domain_max.y) | (xz > domain_max.z));
         if (any_lane(outside)) {
             int outside_lanes[VW];
-            VSTORE(outside, 0, outside_lanes);
+            VSTORE(outside, outside_lanes);
             uint n = 0;
             for (uint l = 0; l < VW; ++l)
                 n += outside_lanes[l] ? 1u : 0u;
@@ -515,22 +547,14 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
         }
     }
 
-    /* ---- the opening half kick and drift of step n+2 (compensated_add per component) ---- */
+    /* ---- the opening half kick and drift of step n+2 (COMPENSATED_ADD per component) ---- */
     const float dt = params.dt;
     const vfloat v2x = v1x + hm * fx, v2y = v1y + hm * fy, v2z = v1z + hm * fz;
     const vfloat w2x = w1x + hI * tx, w2y = w1y + hI * ty, w2z = w1z + hI * tz;
-#define DRIFT(h, l, v, sum, e)           \
-    {                                    \
-        const vfloat y = dt * (v) + (l); \
-        sum = (h) + y;                   \
-        const vfloat b = sum - (h);      \
-        e = ((h) - (sum - b)) + (y - b); \
-    }
-    vfloat x2hx, x2hy, x2hz, x2lx, x2ly, x2lz;
-    DRIFT(s.hx, s.lx, v2x, x2hx, x2lx)
-    DRIFT(s.hy, s.ly, v2y, x2hy, x2ly)
-    DRIFT(s.hz, s.lz, v2z, x2hz, x2lz)
-#undef DRIFT
+    vfloat x2hx = s.hx, x2hy = s.hy, x2hz = s.hz, x2lx = s.lx, x2ly = s.ly, x2lz = s.lz;
+    COMPENSATED_ADD(vfloat, x2hx, x2lx, dt * v2x)
+    COMPENSATED_ADD(vfloat, x2hy, x2ly, dt * v2y)
+    COMPENSATED_ADD(vfloat, x2hz, x2lz, dt * v2z)
     STOREV(x2hx, next_state, S_HX);
     STOREV(x2hy, next_state, S_HY);
     STOREV(x2hz, next_state, S_HZ);
@@ -542,8 +566,8 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
      * dt |v| over its fastest lane with every rounding taken upwards (the 1.001 covers |v|'s
      * and the drift's roundings, nextafter the sum's), stays below 0.9 skin/2: then no lane
      * can have moved skin/2 and the rule is false anyway (the decisions do not change). */
-    const float fastest = as_float(max_lane(
-        select((vuint)(0), as_vuint(v2x * v2x + v2y * v2y + v2z * v2z), convert_vuint(live))));
+    const float fastest =
+        as_float(max_lane(live ? as_vuint(v2x * v2x + v2y * v2y + v2z * v2z) : (vuint)(0)));
     const float travel =
         nextafter(built[AT(B_TRAVEL, g)] + fabs(dt) * sqrt(fastest) * 1.001f, INFINITY);
     built[AT(B_TRAVEL, g)] = travel;
@@ -566,23 +590,23 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
         /* q(n+1) = quaternion_integrate(q(n), w(n+1/2), dt) per lane; q unchanged where w = 0,
          * and not even loaded when no lane of the group spins. PoCL's length(float4) sums
          * pairwise, (x² + y²) + (z² + w²); the renormalisation here does the same. */
-        const vfloat rate = sqrt(wx * wx + wy * wy + wz * wz);
+        const vfloat rate = VSQRT(wx * wx + wy * wy + wz * wz);
         const vint spinning = rate != 0.0f;
         if (any_lane(spinning)) {
             const vfloat qx = LOADV(orientations, O_QX), qy = LOADV(orientations, O_QY);
             const vfloat qz = LOADV(orientations, O_QZ), qw = LOADV(orientations, O_QW);
             const vfloat half_angle = 0.5f * rate * dt;
-            const vfloat sn = sin(half_angle), cs = cos(half_angle);
+            const vfloat sn = VSIN(half_angle), cs = VCOS(half_angle);
             const vfloat ax = sn * (wx / rate), ay = sn * (wy / rate), az = sn * (wz / rate);
             const vfloat ox = cs * qx + ax * qw + ay * qz - az * qy;
             const vfloat oy = cs * qy - ax * qz + ay * qw + az * qx;
             const vfloat oz = cs * qz + ax * qy - ay * qx + az * qw;
             const vfloat ow = cs * qw - ax * qx - ay * qy - az * qz;
-            const vfloat norm = sqrt((ox * ox + oy * oy) + (oz * oz + ow * ow));
-            STOREV(select(qx, ox / norm, spinning), orientations, O_QX);
-            STOREV(select(qy, oy / norm, spinning), orientations, O_QY);
-            STOREV(select(qz, oz / norm, spinning), orientations, O_QZ);
-            STOREV(select(qw, ow / norm, spinning), orientations, O_QW);
+            const vfloat norm = VSQRT((ox * ox + oy * oy) + (oz * oz + ow * ow));
+            STOREV(spinning ? ox / norm : qx, orientations, O_QX);
+            STOREV(spinning ? oy / norm : qy, orientations, O_QY);
+            STOREV(spinning ? oz / norm : qz, orientations, O_QZ);
+            STOREV(spinning ? ow / norm : qw, orientations, O_QW);
         }
     }
 }

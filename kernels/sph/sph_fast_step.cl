@@ -35,9 +35,12 @@
  * Pair distances use the high parts of the positions (|lo| <= ulp(hi)/2 is dropped: below
  * 1e-5 h for tanks near the origin), or with COMPENSATED_PAIRS the compensated difference (the
  * host chooses by the tank's coordinates). The drift itself is always compensated, so positions
- * do not lose the small steps.
+ * do not lose the small steps. FP_CONTRACT is off (common/compensated.h) as in every program: the
+ * kicks and drifts round like sph.cl and the integrator's CPU reference, bit for bit
+ * (tests/integrators/velocity_verlet_reference_test.cpp).
  * Reference: libcompute/simulators/sph/sph_reference.hpp.
  */
+#include "common/compensated.h" /* also sets FP_CONTRACT OFF */
 #include "common/viper_shared.h"
 #include "sph/smoothing_kernels.h"
 
@@ -65,8 +68,8 @@ enum {
     FIELD_ARRAYS
 };
 #define AT(a, i) ((size_t)(a)*pitch + (size_t)(i))
-#define LOADV(buffer, array) VLOAD(0, (buffer) + AT(array, first))
-#define STOREV(value, buffer, array) VSTORE((value), 0, (buffer) + AT(array, first))
+#define LOADV(buffer, array) VLOAD((buffer) + AT(array, first))
+#define STOREV(value, buffer, array) VSTORE((value), (buffer) + AT(array, first))
 /* Index ranges a cluster's candidates are searched in: at most 9 rows for each of its VW lanes
  * (a lane's own row and the 8 around it). */
 #define MAX_RANGES (9 * VW)
@@ -103,24 +106,24 @@ __kernel void sph_fast_cell_starts(__global const uint* keys, __global uint* cel
  * pair term of the force loop. Initial guess by the exponent bit trick (Lomont 2003, relative error
  * <= 3.5e-2), then three Newton steps y (3/2 − x y²/2) (error 1.8e-3, 5e-6, 4e-11: the last
  * step ends at float rounding). */
-inline vfloat inverse_sqrt(vfloat x) {
-    vfloat y = as_vfloat((vint)(0x5f375a86) - (as_vint(x) >> 1));
-    const vfloat half_x = 0.5f * x;
+inline void inverse_sqrt(const vfloat* x, vfloat* result) {
+    vfloat y = as_vfloat((vint)(0x5f375a86) - (as_vint(*x) >> 1));
+    const vfloat half_x = 0.5f * *x;
     y = y * (1.5f - half_x * (y * y));
     y = y * (1.5f - half_x * (y * y));
     y = y * (1.5f - half_x * (y * y));
-    return y;
+    *result = y;
 }
 
 /* The equation of state of docs/sph.md, per lane. */
-inline vfloat eos(vfloat density, const vp_sph_params* p) {
+inline void eos(const vfloat* density, const vp_sph_params* p, vfloat* result) {
     vfloat pressure;
     if (p->equation_of_state == VP_SPH_IDEAL_GAS)
-        pressure = p->gas_constant * (density - p->rest_density);
+        pressure = p->gas_constant * (*density - p->rest_density);
     else
-        pressure =
-            p->tait_stiffness * (pow(density / p->rest_density, (vfloat)(p->tait_exponent)) - 1.0f);
-    return p->clamp_negative_pressure ? fmax(pressure, 0.0f) : pressure;
+        pressure = p->tait_stiffness *
+                   (VPOW(*density / p->rest_density, (vfloat)(p->tait_exponent)) - 1.0f);
+    *result = p->clamp_negative_pressure ? VFMAX(pressure, (vfloat)(0.0f)) : pressure;
 }
 
 /* x(n+1), v(n+1/2) of particle i from the data model's state after step n (x, v, F):
@@ -138,11 +141,7 @@ __kernel void sph_fast_enter(__global const float4* position, __global const flo
         v = velocity[i] + (params.half_dt / params.mass) * force[i];
         hi = position[i];
         lo = position_low[i];
-        const float4 y = params.dt * v + lo;
-        const float4 s = hi + y;
-        const float4 b = s - hi;
-        lo = (hi - (s - b)) + (y - b);
-        hi = s;
+        compensated_add(&hi, &lo, params.dt * v);
     }
     const float values[STATE_ARRAYS] = {hi.x, hi.y, hi.z, lo.x, lo.y, lo.z, v.x, v.y, v.z};
     for (int a = 0; a < STATE_ARRAYS; ++a)
@@ -191,6 +190,8 @@ __kernel void sph_fast_gather(__global const uint* from, __global const float* s
     fields[AT(F_SORTED_Y, k)] = state[AT(S_HY, s)];
     fields[AT(F_SORTED_Z, k)] = state[AT(S_HZ, s)];
 }
+
+#define LOAD16(p) ((float16)(vload8(0, (p)), vload8(1, (p))))
 
 /* The candidates of cluster g (slots [g VW, g VW + VW)) at a sort, from the sorted keys and
  * positions: every particle closer than `reach` to one of its lanes, ascending, each once.
@@ -260,10 +261,11 @@ __kernel void sph_fast_candidates(__global const uint* keys, __global const uint
         const uint end = found[e].y;
         for (uint j = max(found[e].x, done); j < end; j += 16) {
             /* 16 consecutive slots; those past `end` are masked (the loads stay inside the
-             * state buffer: position arrays are followed by others) */
-            const float16 x = vload16(0, state + AT(S_HX, j));
-            const float16 y = vload16(0, state + AT(S_HY, j));
-            const float16 z = vload16(0, state + AT(S_HZ, j));
+             * state buffer: position arrays are followed by others). Loaded and stored in
+             * halves, as lanes.h does for VW = 16. */
+            const float16 x = LOAD16(state + AT(S_HX, j));
+            const float16 y = LOAD16(state + AT(S_HY, j));
+            const float16 z = LOAD16(state + AT(S_HZ, j));
             int16 near = (int16)(0);
             for (uint l = 0; l < lanes; ++l) {
                 const float16 dx = x - lane_x[l], dy = y - lane_y[l], dz = z - lane_z[l];
@@ -273,7 +275,8 @@ __kernel void sph_fast_candidates(__global const uint* keys, __global const uint
                 (uint16)(j) + (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
             const int16 inside = near & (slot < (uint16)(end));
             int flags[16];
-            vstore16(inside, 0, flags);
+            vstore8(inside.lo, 0, flags);
+            vstore8(inside.hi, 1, flags);
             /* appended without a branch (the test is unpredictable): every slot is written,
              * and the count moves on past those within reach */
             for (uint l = 0; l < 16; ++l) {
@@ -297,8 +300,16 @@ __kernel void sph_fast_candidates(__global const uint* keys, __global const uint
 #define PAIR(hi_i, hi_j, lo_i, LO, j) ((hi_i) - (hi_j))
 #endif
 
-/* Distance to the nearer tank face on each axis, >= 0 (kernels/sph/sph.cl, wall_distances). */
+/* Distance to the nearer tank face on each axis, >= 0 (kernels/sph/sph.cl, wall_distances), of
+ * a float and of lanes. */
 #define WALL_DISTANCE(x, c) fmax(fmin((x)-params.domain_min.c, params.domain_max.c - (x)), 0.0f)
+#define WALL_DISTANCES(x, c) \
+    VFMAX(VFMIN((x)-params.domain_min.c, params.domain_max.c - (x)), (vfloat)(0.0f))
+
+/* A cluster's centres, high and low parts. */
+typedef struct {
+    vfloat x, y, z, lx, ly, lz;
+} lanes_centres;
 
 /* Σ_j (h² − r²)³ over the candidates (the poly6 sum without m and the constant), with the
  * mirror images of the walls (docs/sph.md, "Walls": behind the nearer face on each axis, the
@@ -306,14 +317,17 @@ __kernel void sph_fast_candidates(__global const uint* keys, __global const uint
  * face. Elsewhere they vanish: d_j >= d_i − r (d is 1-Lipschitz), so d_i >= h gives
  * 4 d_i d_j >= 4 h (h − r) >= h² − r² for r < h. `images` is a constant at each call site, so
  * the clusters away from the walls run the plain loop. */
-static inline vfloat density_sum(vfloat xi, vfloat yi, vfloat zi, vfloat lxi, vfloat lyi,
-                                 vfloat lzi, __global const float* X, __global const float* Y,
-                                 __global const float* Z, __global const float* LX,
-                                 __global const float* LY, __global const float* LZ,
-                                 __global const uint* list, const uint listed, const float h2,
-                                 const int images, const int3 near, const vfloat twice_wall_x,
-                                 const vfloat twice_wall_y, const vfloat twice_wall_z,
-                                 const vp_sph_params params) {
+static inline void density_sum(const lanes_centres* centres, __global const float* X,
+                               __global const float* Y, __global const float* Z,
+                               __global const float* LX, __global const float* LY,
+                               __global const float* LZ, __global const uint* list,
+                               const uint listed, const float h2, const int images, const int3 near,
+                               const vfloat* twice_wall, const vp_sph_params params,
+                               vfloat* result) {
+    const vfloat xi = centres->x, yi = centres->y, zi = centres->z;
+    const vfloat lxi = centres->lx, lyi = centres->ly, lzi = centres->lz;
+    const vfloat twice_wall_x = twice_wall[0], twice_wall_y = twice_wall[1],
+                 twice_wall_z = twice_wall[2];
     vfloat sum = (vfloat)(0.0f);
     for (uint e = 0; e < listed; ++e) {
         const uint j = list[e];
@@ -321,24 +335,27 @@ static inline vfloat density_sum(vfloat xi, vfloat yi, vfloat zi, vfloat lxi, vf
         const vfloat dx = PAIR(xi, xj, lxi, LX, j), dy = PAIR(yi, yj, lyi, LY, j),
                      dz = PAIR(zi, zj, lzi, LZ, j);
         const vfloat r2 = dx * dx + dy * dy + dz * dz;
-        const vfloat d = fmax(h2 - r2, 0.0f);
+        const vfloat d = VFMAX(h2 - r2, (vfloat)(0.0f));
         sum += d * d * d;
         if (images) {
             if (near.x) {
-                const vfloat w = fmax(h2 - (r2 + twice_wall_x * WALL_DISTANCE(xj, x)), 0.0f);
+                const vfloat w =
+                    VFMAX(h2 - (r2 + twice_wall_x * WALL_DISTANCE(xj, x)), (vfloat)(0.0f));
                 sum += w * w * w;
             }
             if (near.y) {
-                const vfloat w = fmax(h2 - (r2 + twice_wall_y * WALL_DISTANCE(yj, y)), 0.0f);
+                const vfloat w =
+                    VFMAX(h2 - (r2 + twice_wall_y * WALL_DISTANCE(yj, y)), (vfloat)(0.0f));
                 sum += w * w * w;
             }
             if (near.z) {
-                const vfloat w = fmax(h2 - (r2 + twice_wall_z * WALL_DISTANCE(zj, z)), 0.0f);
+                const vfloat w =
+                    VFMAX(h2 - (r2 + twice_wall_z * WALL_DISTANCE(zj, z)), (vfloat)(0.0f));
                 sum += w * w * w;
             }
         }
     }
-    return sum;
+    *result = sum;
 }
 
 /* ρ_i = Σ_j m (W_poly6(r_ij) + Σ_c W_poly6(r_ij² + 4 d_i,c d_j,c)) over the cluster's
@@ -358,9 +375,9 @@ __kernel void sph_fast_density(__global const float* state, __global float* fiel
     const vfloat xi = LOADV(state, S_HX), yi = LOADV(state, S_HY), zi = LOADV(state, S_HZ);
     const vfloat lxi = LOADV(state, S_LX), lyi = LOADV(state, S_LY), lzi = LOADV(state, S_LZ);
     /* the walls' distances from the exact centre, as sph.cl */
-    const vfloat wall_x = WALL_DISTANCE(xi + lxi, x);
-    const vfloat wall_y = WALL_DISTANCE(yi + lyi, y);
-    const vfloat wall_z = WALL_DISTANCE(zi + lzi, z);
+    const vfloat wall_x = WALL_DISTANCES(xi + lxi, x);
+    const vfloat wall_y = WALL_DISTANCES(yi + lyi, y);
+    const vfloat wall_z = WALL_DISTANCES(zi + lzi, z);
     const int3 near = (int3)(any_lane(live & (wall_x < k.h)), any_lane(live & (wall_y < k.h)),
                              any_lane(live & (wall_z < k.h)));
     __global const float* X = state + AT(S_HX, 0);
@@ -371,15 +388,19 @@ __kernel void sph_fast_density(__global const float* state, __global float* fiel
     __global const float* LZ = state + AT(S_LZ, 0);
     const uint listed = min(candidate_counts[g], capacity);
     __global const uint* list = candidates + (size_t)g * capacity;
-    const vfloat sum =
-        (near.x | near.y | near.z)
-            ? density_sum(xi, yi, zi, lxi, lyi, lzi, X, Y, Z, LX, LY, LZ, list, listed, k.h2, 1,
-                          near, 4.0f * wall_x, 4.0f * wall_y, 4.0f * wall_z, params)
-            : density_sum(xi, yi, zi, lxi, lyi, lzi, X, Y, Z, LX, LY, LZ, list, listed, k.h2, 0,
-                          near, wall_x, wall_y, wall_z, params);
-    const vfloat density =
-        select((vfloat)(params.rest_density), (params.mass * k.poly6) * sum, live);
-    const vfloat pressure = select((vfloat)(0.0f), eos(density, &params), live);
+    const lanes_centres centres = {xi, yi, zi, lxi, lyi, lzi};
+    const vfloat twice_wall[3] = {4.0f * wall_x, 4.0f * wall_y, 4.0f * wall_z};
+    vfloat sum;
+    if (near.x | near.y | near.z)
+        density_sum(&centres, X, Y, Z, LX, LY, LZ, list, listed, k.h2, 1, near, twice_wall, params,
+                    &sum);
+    else
+        density_sum(&centres, X, Y, Z, LX, LY, LZ, list, listed, k.h2, 0, near, twice_wall, params,
+                    &sum);
+    const vfloat density = live ? (params.mass * k.poly6) * sum : (vfloat)(params.rest_density);
+    vfloat eos_pressure;
+    eos(&density, &params, &eos_pressure);
+    const vfloat pressure = live ? eos_pressure : (vfloat)(0.0f);
     STOREV(density, fields, F_DENSITY);
     STOREV(pressure, fields, F_PRESSURE);
     const vfloat inverse = 1.0f / density;
@@ -440,8 +461,10 @@ static inline void forces(__global const float* state, __global float* next_stat
         const vfloat dx = PAIR(xi, X[j], lxi, LX, j), dy = PAIR(yi, Y[j], lyi, LY, j),
                      dz = PAIR(zi, Z[j], lzi, LZ, j);
         const vfloat r2 = dx * dx + dy * dy + dz * dz;
-        const vfloat inverse_r = inverse_sqrt(r2 + tiny);
-        const vfloat q = fmax(k.h - r2 * inverse_r, 0.0f); /* h − r, 0 beyond h */
+        const vfloat guarded = r2 + tiny;
+        vfloat inverse_r;
+        inverse_sqrt(&guarded, &inverse_r);
+        const vfloat q = VFMAX(k.h - r2 * inverse_r, (vfloat)(0.0f)); /* h − r, 0 beyond h */
         const float aj = A[j];
         /* (p_i + p_j)/ρ_j · (h − r)²/r: the pressure pair term without m²/ρ_i and ∇W's constant */
         const vfloat cp = (pi * aj + B[j]) * (q * q * inverse_r);
@@ -449,7 +472,7 @@ static inline void forces(__global const float* state, __global float* next_stat
         const vfloat cv = aj * q; /* (h − r)/ρ_j */
         wx += cv * (VX[j] - vxi), wy += cv * (VY[j] - vyi), wz += cv * (VZ[j] - vzi);
         if (surface) {
-            const vfloat d = fmax(k.h2 - r2, 0.0f);
+            const vfloat d = VFMAX(k.h2 - r2, (vfloat)(0.0f));
             const vfloat cn = aj * d * d;
             nx += cn * dx, ny += cn * dy, nz += cn * dz;
             laplacian += aj * d * (3.0f * k.h2 - 7.0f * r2);
@@ -470,23 +493,23 @@ static inline void forces(__global const float* state, __global float* next_stat
          * where |n_i| >= l (Müller eqs. 15–19) */
         const float scale = m * k.poly6_gradient;
         nx *= scale, ny *= scale, nz *= scale;
-        const vfloat length = sqrt(nx * nx + ny * ny + nz * nz);
+        const vfloat length = VSQRT(nx * nx + ny * ny + nz * nz);
         const vfloat s = (-(m * params->surface_tension) * ai) * (scale * laplacian) / length;
         const vint on = length >= params->surface_threshold;
-        fx += select((vfloat)(0.0f), s * nx, on);
-        fy += select((vfloat)(0.0f), s * ny, on);
-        fz += select((vfloat)(0.0f), s * nz, on);
+        fx += on ? s * nx : (vfloat)(0.0f);
+        fy += on ? s * ny : (vfloat)(0.0f);
+        fz += on ? s * nz : (vfloat)(0.0f);
     }
     /* gravity, then the penalty walls of the six faces (docs/sph.md 3, as the reference) */
     const vfloat lx = lxi, ly = lyi, lz = lzi;
 #define WALLS(f, h, l, v, c)                                                                      \
     {                                                                                             \
         const vfloat x = (h) + (l);                                                               \
-        const vfloat below = fmax(params->wall_distance - (x - params->domain_min.c), 0.0f);      \
-        const vfloat above = fmax(params->wall_distance - (params->domain_max.c - x), 0.0f);      \
-        const vfloat approaching =                                                                \
-            select(select((vfloat)(0.0f), fmax((v), 0.0f), above > 0.0f), fmin((v), 0.0f),        \
-                   below > 0.0f); /* the dashpot damps only the approach */                       \
+        const vfloat zero = (vfloat)(0.0f);                                                       \
+        const vfloat below = VFMAX(params->wall_distance - (x - params->domain_min.c), zero);     \
+        const vfloat above = VFMAX(params->wall_distance - (params->domain_max.c - x), zero);     \
+        const vfloat approaching = /* the dashpot damps only the approach */                      \
+            below > 0.0f ? VFMIN((v), zero) : (above > 0.0f ? VFMAX((v), zero) : zero);           \
         f += m * params->gravity.c;                                                               \
         f += m * (params->wall_stiffness * (below - above) - params->wall_damping * approaching); \
     }
@@ -494,9 +517,9 @@ static inline void forces(__global const float* state, __global float* next_stat
     WALLS(fy, yi, ly, vyi, y)
     WALLS(fz, zi, lz, vzi, z)
 #undef WALLS
-    fx = select((vfloat)(0.0f), fx, live);
-    fy = select((vfloat)(0.0f), fy, live);
-    fz = select((vfloat)(0.0f), fz, live);
+    fx = live ? fx : (vfloat)(0.0f);
+    fy = live ? fy : (vfloat)(0.0f);
+    fz = live ? fz : (vfloat)(0.0f);
     STOREV(fx, fields, F_FX);
     STOREV(fy, fields, F_FY);
     STOREV(fz, fields, F_FZ);
@@ -507,15 +530,14 @@ static inline void forces(__global const float* state, __global float* next_stat
     const vfloat v2x = (vxi + kick * fx) + kick * fx;
     const vfloat v2y = (vyi + kick * fy) + kick * fy;
     const vfloat v2z = (vzi + kick * fz) + kick * fz;
-#define DRIFT(h, l, v, a_hi, a_lo, a_sorted)                 \
-    {                                                        \
-        const vfloat y = dt * (v) + (l);                     \
-        const vfloat s = (h) + y;                            \
-        const vfloat b = s - (h);                            \
-        STOREV(((h) - (s - b)) + (y - b), next_state, a_lo); \
-        STOREV(s, next_state, a_hi);                         \
-        const vfloat moved = s - LOADV(fields, a_sorted);    \
-        moved2 += moved * moved;                             \
+#define DRIFT(h, l, v, a_hi, a_lo, a_sorted)               \
+    {                                                      \
+        vfloat hi = (h), lo = (l);                         \
+        COMPENSATED_ADD(vfloat, hi, lo, dt*(v))            \
+        STOREV(lo, next_state, a_lo);                      \
+        STOREV(hi, next_state, a_hi);                      \
+        const vfloat moved = hi - LOADV(fields, a_sorted); \
+        moved2 += moved * moved;                           \
     }
     vfloat moved2 = (vfloat)(0.0f);
     DRIFT(xi, lx, v2x, S_HX, S_LX, F_SORTED_X)
@@ -528,7 +550,8 @@ static inline void forces(__global const float* state, __global float* next_stat
     __global uint* status = statuses + 4 * slot;
     if (any_lane(live & (moved2 > half_skin * half_skin)))
         atomic_or(&status[0], 1u);
-    const vint broken = live & !(isfinite(v2x) & isfinite(v2y) & isfinite(v2z) & isfinite(moved2));
+    const vint broken =
+        live & !(VISFINITE(v2x) & VISFINITE(v2y) & VISFINITE(v2z) & VISFINITE(moved2));
     if (any_lane(broken))
         atomic_add(&status[1], 1u);
 }
