@@ -7,6 +7,7 @@
 #include <string>
 #include <type_traits>
 
+#include "integrators/velocity_verlet_reference.hpp"
 #include "libcompute/runtime/error.hpp"
 
 namespace viper::dem {
@@ -121,25 +122,6 @@ class Grid {
     std::vector<std::vector<std::size_t>> cells_;
 };
 
-// x ← x + Δt v. Float: TwoSum (Knuth) of docs/dem.md, so hi + lo is the exact sum of the
-// rounded increments; double: plain.
-template <class Real>
-void advance_position(Vec3<Real>& hi, Vec3<Real>& lo, const Vec3<Real>& velocity, Real dt) {
-    for (int c = 0; c < 3; ++c) {
-        const Real d = dt * velocity[c];
-        if constexpr (std::is_same_v<Real, float>) {
-            const Real y = d + lo[c];
-            const Real s = hi[c] + y;
-            const Real b = s - hi[c];
-            const Real e = (hi[c] - (s - b)) + (y - b);
-            hi[c] = s;
-            lo[c] = e;
-        } else {
-            hi[c] += d;
-        }
-    }
-}
-
 // q ← normalize(Δq ⊗ q), Δq the rotation by |ω|Δt about ω/|ω| (unchanged when ω = 0).
 template <class Real>
 void advance_orientation(typename ReferenceSystem<Real>::Quat& q, const Vec3<Real>& omega,
@@ -154,12 +136,30 @@ void advance_orientation(typename ReferenceSystem<Real>::Quat& q, const Vec3<Rea
     q = (dq * q).normalized();  // Eigen's * is the Hamilton product
 }
 
+// v, ω += Δt/2 F/m, Δt/2 T/I (the integrator's reference, as verlet_advance_velocities).
 template <class Real>
 void half_kick(ReferenceSystem<Real>& s) {
-    const Real half_dt = Real(0.5) * s.dt;
     for (std::size_t i = 0; i < s.size(); ++i) {
-        s.velocity[i] += (half_dt / s.mass[i]) * s.force[i];
-        s.angular_velocity[i] += (half_dt / s.inertia(i)) * s.torque[i];
+        reference::advance_velocity(s.velocity[i], s.force[i], s.mass[i], s.dt);
+        reference::advance_angular_velocity(s.angular_velocity[i], s.torque[i], s.mass[i],
+                                            s.radius[i], s.dt);
+    }
+}
+
+// v += Δt/2 F/m, then x ← x + Δt v (verlet_advance_positions); ω += Δt/2 T/I and q turned by
+// ω Δt (verlet_advance_rotations). Float: the compensated pair, TwoSum (docs/dem.md), so hi + lo
+// is the exact sum of the rounded increments; double: the plain centre (lo stays 0).
+template <class Real>
+void open_step(ReferenceSystem<Real>& s) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if constexpr (std::is_same_v<Real, float>)
+            reference::advance_position(s.position[i], s.position_low[i], s.velocity[i], s.force[i],
+                                        s.mass[i], s.dt);
+        else
+            reference::advance_position(s.position[i], s.velocity[i], s.force[i], s.mass[i], s.dt);
+        reference::advance_angular_velocity(s.angular_velocity[i], s.torque[i], s.mass[i],
+                                            s.radius[i], s.dt);
+        advance_orientation<Real>(s.orientation[i], s.angular_velocity[i], s.dt);
     }
 }
 
@@ -409,11 +409,7 @@ void step(ReferenceSystem<Real>& s) {
 
 template <class Real>
 void step(ReferenceSystem<Real>& s, const std::function<void(ReferenceSystem<Real>&)>& add_forces) {
-    half_kick(s);  // 1. v, ω to n + 1/2
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        advance_position<Real>(s.position[i], s.position_low[i], s.velocity[i], s.dt);
-        advance_orientation<Real>(s.orientation[i], s.angular_velocity[i], s.dt);
-    }
+    open_step(s);       // 1. v, ω to n + 1/2; x, q to n + 1
     compute_forces(s);  // 2.–5. at x_{n+1}, v_{n+1/2}, ω_{n+1/2}
     if (add_forces)
         add_forces(s);  // other object types (LabSphere), after step 5

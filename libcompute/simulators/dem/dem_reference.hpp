@@ -2,7 +2,8 @@
 //
 // A plain, readable C++ transcription of docs/dem.md: the Hooke contact with a clamped normal
 // force and the Haff–Werner tangential force (docs/dem.md "Contact model"), the explicit velocity
-// Verlet of LAMMPS nve/sphere (docs/dem.md "Time integration", steps 1–6) and the compensated
+// Verlet of LAMMPS nve/sphere (docs/dem.md "Time integration", steps 1–6; the kicks and drifts
+// are the integrator's reference, integrators/velocity_verlet_reference.hpp) and the compensated
 // float positions (docs/dem.md "Position precision"). The OpenCL simulator is tested against it,
 // and the analytic tests (tests/simulators/dem/) test it against exact solutions. It is not a
 // fast path: an O(n) uniform grid and per-sphere sorted neighbour lists, one thread.
