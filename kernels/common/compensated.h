@@ -6,12 +6,13 @@
  * contact needs. Requires IEEE evaluation: build without -cl-fast-relaxed-math /
  * -cl-unsafe-math-optimizations, which would simplify (hi - (s - b)) to 0.
  *
- * FP_CONTRACT is off for every program that includes this header. TwoSum itself has no product
- * to fuse, but the increment dt v + lo and the kick v + (dt/2m) F do: fused, they round once
- * instead of twice, and the result is no longer the one of the CPU references
- * (integrators/compensated_sum.hpp, velocity_verlet_reference.hpp), which PoCL would otherwise
- * produce (it contracts a * b + c to an fma by default on CPUs with FMA). The DEM programs also
- * rely on it to agree with each other bit for bit (kernels/dem/dem_fast_step.cl). */
+ * FP_CONTRACT is off from here on in every program that includes this header, and inside the
+ * functions below also where an includer turns it back on. TwoSum itself has no product to fuse
+ * (so contraction cannot break the compensation), but an increment dt v + lo and a kick
+ * v + (dt/2m) F have one: fused into an fma, they round once instead of twice, and the result is
+ * no longer the one of the CPU references (integrators/compensated_sum.hpp,
+ * velocity_verlet_reference.hpp). PoCL fuses a * b + c by default on CPUs with FMA. The DEM
+ * programs also need it to agree with each other bit for bit (kernels/dem/dem_fast_step.cl). */
 #ifndef VIPER_KERNELS_COMMON_COMPENSATED_H
 #define VIPER_KERNELS_COMMON_COMPENSATED_H
 
@@ -23,7 +24,7 @@
  * cannot be passed to a function by value (common/lanes.h). */
 #define COMPENSATED_ADD(T, hi, lo, d)                                                      \
     {                                                                                      \
-        const T compensated_y = (d) + (lo);                                                \
+        _Pragma("OPENCL FP_CONTRACT OFF") const T compensated_y = (d) + (lo);              \
         const T compensated_s = (hi) + compensated_y;                                      \
         const T compensated_b = compensated_s - (hi);                                      \
         (lo) = ((hi) - (compensated_s - compensated_b)) + (compensated_y - compensated_b); \
@@ -32,6 +33,7 @@
 
 /* (hi, lo) += d for the xyz of a float4 centre; the w components are left at 0. */
 inline void compensated_add(float4* hi, float4* lo, float4 d) {
+#pragma OPENCL FP_CONTRACT OFF
     float4 h = *hi, l = *lo;
     COMPENSATED_ADD(float4, h, l, d)
     *hi = (float4)(h.xyz, 0.0f);

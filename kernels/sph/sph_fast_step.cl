@@ -35,14 +35,21 @@
  * Pair distances use the high parts of the positions (|lo| <= ulp(hi)/2 is dropped: below
  * 1e-5 h for tanks near the origin), or with COMPENSATED_PAIRS the compensated difference (the
  * host chooses by the tank's coordinates). The drift itself is always compensated, so positions
- * do not lose the small steps. FP_CONTRACT is off (common/compensated.h) as in every program: the
- * kicks and drifts round like sph.cl and the integrator's CPU reference, bit for bit
- * (tests/integrators/velocity_verlet_reference_test.cpp).
+ * do not lose the small steps.
+ *
+ * Contraction: the pair sums may fuse a * b + c into an fma (FP_CONTRACT ON below, the OpenCL
+ * default, which PoCL applies on CPUs with FMA): without it sph_fast_forces takes 20–40% longer
+ * (dam break of 65k particles on AVX2, widths 16 and 8), and they are compared to float rounding
+ * only. The kicks and drifts are not fused (FP_CONTRACT OFF in their blocks): they round like
+ * sph.cl and the integrator's CPU reference, bit for bit (tests/integrators/).
  * Reference: libcompute/simulators/sph/sph_reference.hpp.
  */
-#include "common/compensated.h" /* also sets FP_CONTRACT OFF */
+#include "common/compensated.h"
 #include "common/viper_shared.h"
 #include "sph/smoothing_kernels.h"
+
+/* compensated.h turns contraction off; the pair sums take it back (see above). */
+#pragma OPENCL FP_CONTRACT ON
 
 #ifndef VW
 #define VW 16
@@ -133,6 +140,7 @@ __kernel void sph_fast_enter(__global const float4* position, __global const flo
                              __global const float4* velocity, __global const float4* force,
                              __global float* state, __global uint* ids, const vp_sph_params params,
                              const uint count, const uint pitch) {
+#pragma OPENCL FP_CONTRACT OFF
     const uint i = get_global_id(0);
     if (i >= pitch)
         return;
@@ -524,12 +532,15 @@ static inline void forces(__global const float* state, __global float* next_stat
     STOREV(fy, fields, F_FY);
     STOREV(fz, fields, F_FZ);
 
-    /* v(n+1) = v(n+1/2) + dt/2 F/m; v(n+3/2) = v(n+1) + dt/2 F/m; x(n+2) by TwoSum */
-    const float kick = params->half_dt / m;
-    const float dt = params->dt;
-    const vfloat v2x = (vxi + kick * fx) + kick * fx;
-    const vfloat v2y = (vyi + kick * fy) + kick * fy;
-    const vfloat v2z = (vzi + kick * fz) + kick * fz;
+    /* v(n+1) = v(n+1/2) + dt/2 F/m; v(n+3/2) = v(n+1) + dt/2 F/m; x(n+2) by TwoSum, each
+     * rounded like the reference (not fused) */
+    {
+#pragma OPENCL FP_CONTRACT OFF
+        const float kick = params->half_dt / m;
+        const float dt = params->dt;
+        const vfloat v2x = (vxi + kick * fx) + kick * fx;
+        const vfloat v2y = (vyi + kick * fy) + kick * fy;
+        const vfloat v2z = (vzi + kick * fz) + kick * fz;
 #define DRIFT(h, l, v, a_hi, a_lo, a_sorted)               \
     {                                                      \
         vfloat hi = (h), lo = (l);                         \
@@ -539,21 +550,22 @@ static inline void forces(__global const float* state, __global float* next_stat
         const vfloat moved = hi - LOADV(fields, a_sorted); \
         moved2 += moved * moved;                           \
     }
-    vfloat moved2 = (vfloat)(0.0f);
-    DRIFT(xi, lx, v2x, S_HX, S_LX, F_SORTED_X)
-    DRIFT(yi, ly, v2y, S_HY, S_LY, F_SORTED_Y)
-    DRIFT(zi, lz, v2z, S_HZ, S_LZ, F_SORTED_Z)
+        vfloat moved2 = (vfloat)(0.0f);
+        DRIFT(xi, lx, v2x, S_HX, S_LX, F_SORTED_X)
+        DRIFT(yi, ly, v2y, S_HY, S_LY, F_SORTED_Y)
+        DRIFT(zi, lz, v2z, S_HZ, S_LZ, F_SORTED_Z)
 #undef DRIFT
-    STOREV(v2x, next_state, S_VX);
-    STOREV(v2y, next_state, S_VY);
-    STOREV(v2z, next_state, S_VZ);
-    __global uint* status = statuses + 4 * slot;
-    if (any_lane(live & (moved2 > half_skin * half_skin)))
-        atomic_or(&status[0], 1u);
-    const vint broken =
-        live & !(VISFINITE(v2x) & VISFINITE(v2y) & VISFINITE(v2z) & VISFINITE(moved2));
-    if (any_lane(broken))
-        atomic_add(&status[1], 1u);
+        STOREV(v2x, next_state, S_VX);
+        STOREV(v2y, next_state, S_VY);
+        STOREV(v2z, next_state, S_VZ);
+        __global uint* status = statuses + 4 * slot;
+        if (any_lane(live & (moved2 > half_skin * half_skin)))
+            atomic_or(&status[0], 1u);
+        const vint broken =
+            live & !(VISFINITE(v2x) & VISFINITE(v2y) & VISFINITE(v2z) & VISFINITE(moved2));
+        if (any_lane(broken))
+            atomic_add(&status[1], 1u);
+    }
 }
 
 __kernel void sph_fast_forces(__global const float* state, __global float* next_state,
@@ -583,6 +595,7 @@ __kernel void sph_fast_leave(__global const float* state, __global const float* 
                              __global float4* force, __global float* density,
                              __global float* pressure, const vp_sph_params params, const uint count,
                              const uint pitch) {
+#pragma OPENCL FP_CONTRACT OFF
     const uint k = get_global_id(0);
     if (k >= count)
         return;

@@ -264,7 +264,7 @@ TEST(VelocityVerletReference, GivesTheBitsOfTheIntegratorKernels) {
 // sph_fast_enter (kernels/sph/sph_fast_step.cl) opens a step like verlet_advance_positions:
 // v(n+1/2) = v(n) + dt/2 F/m, x(n+1) by TwoSum. With fma contraction (the program without
 // FP_CONTRACT OFF) both round once instead of twice and differ from the reference in the last
-// bit for about a third of the particles; so: 0 ulp, at both widths.
+// bit for some of the particles (~5% of these); so: 0 ulp, at both widths.
 TEST(VelocityVerletReference, GivesTheBitsOfTheFastSphOpeningStep) {
     auto& context = testing::test_context();
     auto& buffers = context.buffers();
