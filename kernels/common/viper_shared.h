@@ -7,7 +7,7 @@
  * libcompute/runtime/opencl/shared_types.hpp, and tests/runtime/opencl/shared_types_test.cpp
  * checks them against what the device compiler reports.
  *
- * Rules (SPEC.md, portability): OpenCL C 1.2, float32 only, no bool or size_t members, order
+ * Rules (docs/building.md, kernel portability): OpenCL C 1.2, float32 only, no bool or size_t members, order
  * members from largest alignment to smallest and pad explicitly so no implicit padding exists.
  */
 #ifndef VIPER_KERNELS_COMMON_VIPER_SHARED_H
@@ -32,7 +32,7 @@ typedef cl_float4 vp_float4;
 #define VP_SHARED_LAYOUT_VERSION 3
 
 /* Work-group size the self-check and layout kernels are launched with. Fixed, because PoCL
- * JIT-compiles once per distinct local size (TOOLCHAIN.md). */
+ * JIT-compiles once per distinct local size (docs/building.md). */
 #define VP_SELF_CHECK_LOCAL_SIZE 64
 
 /* Parameters of the self-check kernel (kernels/common/self_check.cl): y = scale * x + offset,
