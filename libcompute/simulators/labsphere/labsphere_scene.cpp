@@ -314,15 +314,6 @@ void read_labsphere_section(
     const scene::JsonNode& node, DataSet& data_set,
     const std::function<std::uint32_t(const scene::JsonNode&, std::string_view)>& material) {
     node.check_keys({"boundary", "wedges", "sinks"}, "the labsphere section");
-    const auto at = [](const scene::JsonNode& where, auto&& build) {
-        try {
-            return build();
-        } catch (const scene::InputError&) {
-            throw;
-        } catch (const Error& error) {
-            where.fail(error.what());
-        }
-    };
     if (const auto boundary = node.find("boundary")) {
         boundary->check_keys({"centre", "inner_radius", "outer_radius", "material"},
                              "a double-sphere boundary");
@@ -331,7 +322,7 @@ void read_labsphere_section(
         b.inner_radius = boundary->number("inner_radius", 0);
         b.outer_radius = boundary->at("outer_radius").number();
         b.material = material(*boundary, "material");
-        at(*boundary, [&] {
+        scene::at_node(*boundary, [&] {
             set_double_sphere_boundary(data_set, b);
             return 0;
         });
@@ -345,7 +336,7 @@ void read_labsphere_section(
                              std::to_string(corners.size()));
             const Wedge w{corners.at(std::size_t{0}).vec3(), corners.at(std::size_t{1}).vec3(),
                           corners.at(std::size_t{2}).vec3(), material(entry, "material")};
-            at(entry, [&] { return add_wedge(data_set, w); });
+            scene::at_node(entry, [&] { return add_wedge(data_set, w); });
         }
     }
     if (const auto sinks = node.find("sinks")) {
@@ -356,7 +347,7 @@ void read_labsphere_section(
             k.radius = entry.at("radius").number();
             k.strength = entry.number("strength", 0);
             k.range = entry.number("range", k.radius);
-            at(entry, [&] { return add_sink(data_set, k); });
+            scene::at_node(entry, [&] { return add_sink(data_set, k); });
         }
     }
 }

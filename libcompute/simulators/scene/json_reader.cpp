@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 
@@ -68,6 +69,51 @@ std::string join(const std::vector<std::string>& names) {
         text += (text.empty() ? "" : ", ") + name;
     }
     return text;
+}
+
+std::string join(std::span<const std::string_view> names) {
+    return join(std::vector<std::string>(names.begin(), names.end()));
+}
+
+std::string text(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+}
+
+std::string text(const std::array<double, 3>& v) {
+    // Appended piece by piece: "[" + std::string&& trips GCC 12's -Wrestrict (a false alarm).
+    std::string out = "[";
+    for (std::size_t i = 0; i < 3; ++i) {
+        out += (i == 0 ? "" : ", ") + text(v[i]);
+    }
+    return out + "]";
+}
+
+double positive(const JsonNode& node) {
+    const double value = node.number();
+    if (!(value > 0)) {
+        node.fail("must be > 0 (got " + node.describe() + ")");
+    }
+    return value;
+}
+
+double non_negative(const JsonNode& node) {
+    const double value = node.number();
+    if (!(value >= 0)) {
+        node.fail("must be >= 0 (got " + node.describe() + ")");
+    }
+    return value;
+}
+
+float positive_float(const JsonNode& node) {
+    positive(node);
+    return node.float_value();
+}
+
+float non_negative_float(const JsonNode& node) {
+    non_negative(node);
+    return node.float_value();
 }
 
 TextPosition text_position(std::string_view text, std::size_t offset) {

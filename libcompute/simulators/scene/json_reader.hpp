@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -98,7 +99,31 @@ class JsonNode {
     const std::string* source_;
 };
 
+// ---- checked numbers (messages "must be > 0 (got -1)") ----
+double positive(const JsonNode& node);
+double non_negative(const JsonNode& node);
+float positive_float(const JsonNode& node);  // > 0 and fits a float
+float non_negative_float(const JsonNode& node);
+
+// Runs `build`, turning errors of the layers below (which know no JSON paths) into errors at
+// `node`; errors that already name a path pass unchanged.
+template <class F>
+auto at_node(const JsonNode& node, F&& build) {
+    try {
+        return build();
+    } catch (const InputError&) {
+        throw;
+    } catch (const Error& error) {
+        node.fail(error.what());
+    }
+}
+
+// ---- text for messages ----
 // "a, b, c" — for the lists of valid names in error messages.
 std::string join(const std::vector<std::string>& names);
+std::string join(std::span<const std::string_view> names);
+// Numbers with 6 significant digits: "0.254158", "[0, 2, 0]".
+std::string text(double value);
+std::string text(const std::array<double, 3>& v);
 
 }  // namespace viper::scene

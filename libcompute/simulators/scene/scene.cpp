@@ -1,27 +1,19 @@
 // scene.cpp — see scene.hpp and docs/scene-format.md.
 //
-// One pass over the JSON: each data set is checked and built in file order (parameters and
-// domain → materials → walls and planes → groups), so a generator sees the spheres placed
-// before it and errors point at the first offending value.
+// One pass over the JSON in file order: the version, the simulator, then for DEM each data set
+// (its name and base here, its sections in dem/dem_scene.cpp), "active", and the run section.
+// SPH scenes read their "sph" section in sph/sph_scene.cpp.
 #include "libcompute/simulators/scene/scene.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <fstream>
-#include <functional>
-#include <limits>
-#include <map>
-#include <set>
+#include <span>
 #include <sstream>
 #include <utility>
 
 #include "libcompute/runtime/error.hpp"
-#include "libcompute/simulators/dem/dem_data.hpp"
-#include "libcompute/simulators/labsphere/labsphere_scene.hpp"
+#include "libcompute/simulators/dem/dem_scene.hpp"
 #include "libcompute/simulators/output/frame_writer.hpp"
-#include "libcompute/simulators/scene/contact_estimates.hpp"
-#include "libcompute/simulators/scene/generators.hpp"
 #include "libcompute/simulators/scene/json_reader.hpp"
 #include "libcompute/simulators/sph/sph_scene.hpp"
 
@@ -29,81 +21,15 @@ namespace viper::scene {
 
 namespace {
 
-std::string text(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", value);
-    return buffer;
+// The simulators of "simulator" and the programs "run.program" may name for each (the
+// simulators' program_named()).
+constexpr std::string_view kSimulators[] = {"dem", "sph"};
+constexpr std::string_view kDemPrograms[] = {"thesis", "fused", "fast"};
+constexpr std::string_view kSphPrograms[] = {"readable", "fast"};
+
+bool is_one_of(std::string_view name, std::span<const std::string_view> names) {
+    return std::find(names.begin(), names.end(), name) != names.end();
 }
-
-std::string text(const Double3& v) {
-    return "[" + text(v[0]) + ", " + text(v[1]) + ", " + text(v[2]) + "]";
-}
-
-std::uint64_t fnv1a(std::string_view bytes) {
-    std::uint64_t hash = 0xcbf29ce484222325ULL;
-    for (const char c : bytes) {
-        hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
-    }
-    return hash;
-}
-
-double positive(const JsonNode& node) {
-    const double value = node.number();
-    if (!(value > 0)) {
-        node.fail("must be > 0 (got " + node.describe() + ")");
-    }
-    return value;
-}
-
-double non_negative(const JsonNode& node) {
-    const double value = node.number();
-    if (!(value >= 0)) {
-        node.fail("must be >= 0 (got " + node.describe() + ")");
-    }
-    return value;
-}
-
-float positive_float(const JsonNode& node) {
-    positive(node);
-    return node.float_value();
-}
-
-float non_negative_float(const JsonNode& node) {
-    non_negative(node);
-    return node.float_value();
-}
-
-// Runs `build`, turning errors of the layers below (which know no JSON paths) into errors at
-// `node`.
-template <class F>
-auto at_node(const JsonNode& node, F&& build) {
-    try {
-        return build();
-    } catch (const InputError&) {
-        throw;
-    } catch (const Error& error) {
-        node.fail(error.what());
-    }
-}
-
-constexpr std::string_view kWallSides[6] = {"-x", "+x", "-y", "+y", "-z", "+z"};
-
-// What the builder knows about a data set besides the DataSet itself.
-struct SetState {
-    std::string name;
-    std::string path;  // "datasets[0]"
-    std::vector<std::string> materials;
-    std::optional<Region> domain;
-    std::vector<Ball> balls;  // every sphere placed so far, for overlap checks
-};
-
-struct SphereDefaults {
-    std::uint32_t material = 0;
-    std::optional<RadiusRange> radius;
-    Double3 velocity{};
-    double velocity_jitter = 0;
-    Double3 angular_velocity{};
-};
 
 class Builder {
   public:
@@ -112,569 +38,18 @@ class Builder {
     void build(const JsonNode& root);
 
   private:
-    DataSet build_data_set(const JsonNode& node, SetState& state);
-    void read_parameters(const JsonNode& node, dem::StepParameters& parameters);
-    void override_parameters(const JsonNode& node, DataSet& data_set);
-    Region read_domain(const JsonNode& node);
-    void add_domain_walls(const JsonNode& node, DataSet& data_set, const SetState& state);
-    void read_materials(const JsonNode& node, DataSet& data_set, SetState& state);
-    void read_planes(const JsonNode& node, DataSet& data_set, const SetState& state);
-    void read_group(const JsonNode& node, DataSet& data_set, SetState& state);
+    DataSet build_data_set(const JsonNode& node, dem::SceneDataSet& state);
     void read_run(const JsonNode& node);
     void read_broadphase(const JsonNode& node, BroadphaseChoice& choice);
-    void check_time_step(DataSet& data_set, const SetState& state);
-
-    std::uint32_t material(const JsonNode& node, const SetState& state) const;
-    std::uint32_t material_or_default(const JsonNode& owner, std::string_view key,
-                                      const SetState& state) const;
-    Region read_region(const JsonNode& generator, const SetState& state) const;
 
     const std::string& source_;
     Scene& scene_;
-    std::vector<SetState> states_;
+    std::vector<dem::SceneDataSet> states_;
 };
-
-// ---- materials ----
-
-std::uint32_t Builder::material(const JsonNode& node, const SetState& state) const {
-    const std::string name = node.string();
-    const auto found = std::find(state.materials.begin(), state.materials.end(), name);
-    if (found == state.materials.end()) {
-        if (state.materials.empty()) {
-            node.fail("unknown material '" + name + "' (data set '" + state.name +
-                      "' defines no materials; add them under " + state.path + ".materials)");
-        }
-        node.fail("unknown material '" + name + "' (known materials: " + join(state.materials) +
-                  ")");
-    }
-    return static_cast<std::uint32_t>(found - state.materials.begin());
-}
-
-std::uint32_t Builder::material_or_default(const JsonNode& owner, std::string_view key,
-                                           const SetState& state) const {
-    if (const auto node = owner.find(key)) {
-        return material(*node, state);
-    }
-    if (state.materials.empty()) {
-        owner.fail("needs a material, but data set '" + state.name +
-                   "' defines none (add them under " + state.path + ".materials)");
-    }
-    return 0;  // the first material
-}
-
-void Builder::read_materials(const JsonNode& node, DataSet& data_set, SetState& state) {
-    const std::size_t inherited = state.materials.size();
-    for (const JsonNode& entry : node.elements()) {
-        entry.check_keys(
-            {"name", "density", "stiffness", "normal_damping", "tangential_damping", "friction"},
-            "a material");
-        const JsonNode name_node = entry.at("name");
-        const std::string name = name_node.string();
-        if (name.empty()) {
-            name_node.fail("must not be empty");
-        }
-        const auto found = std::find(state.materials.begin(), state.materials.end(), name);
-        const auto index = static_cast<std::size_t>(found - state.materials.begin());
-        if (found != state.materials.end() && index >= inherited) {
-            name_node.fail("duplicate material name '" + name + "' (also " + node.path() + "[" +
-                           std::to_string(index - inherited) + "])");
-        }
-        const bool override_inherited = found != state.materials.end();
-        dem::Material m = override_inherited
-                              ? dem::material(data_set, static_cast<std::uint32_t>(index))
-                              : dem::Material{};
-        // New materials need their density and stiffness; inherited ones change what is given.
-        const auto read = [&](std::string_view key, float& value, bool required, bool strict) {
-            std::optional<JsonNode> field = entry.find(key);
-            if (!field && required && !override_inherited) {
-                field = entry.at(key);  // throws "missing required key"
-            }
-            if (field) {
-                value = strict ? positive_float(*field) : non_negative_float(*field);
-            }
-        };
-        read("density", m.density, true, true);
-        read("stiffness", m.stiffness, true, true);
-        read("normal_damping", m.normal_damping, false, false);
-        read("tangential_damping", m.tangential_damping, false, false);
-        read("friction", m.friction, false, false);
-        if (!override_inherited) {
-            at_node(entry, [&] { return dem::add_material(data_set, m); });
-            state.materials.push_back(name);
-            continue;
-        }
-        auto& materials = data_set.materials();
-        materials.attribute("density").set(index, Value{m.density});
-        materials.attribute("stiffness").set(index, Value{m.stiffness});
-        materials.attribute("normal_damping").set(index, Value{m.normal_damping});
-        materials.attribute("tangential_damping").set(index, Value{m.tangential_damping});
-        materials.attribute("friction").set(index, Value{m.friction});
-    }
-}
-
-// ---- parameters and domain ----
-
-void Builder::read_parameters(const JsonNode& node, dem::StepParameters& p) {
-    node.check_keys({"dt", "gravity", "external_force"}, "parameters");
-    if (const auto dt = node.find("dt")) {
-        p.dt = positive_float(*dt);
-    }
-    p.gravity = node.vec3("gravity", p.gravity);
-    p.external_force = node.vec3("external_force", p.external_force);
-}
-
-void Builder::override_parameters(const JsonNode& node, DataSet& data_set) {
-    node.check_keys({"dt", "gravity", "external_force"}, "parameters");
-    auto& parameters = data_set.parameters();
-    if (const auto dt = node.find("dt")) {
-        parameters.set("dt", Value{positive_float(*dt)});
-    }
-    for (const char* key : {"gravity", "external_force"}) {
-        if (const auto field = node.find(key)) {
-            const Double3 v = field->vec3();
-            parameters.set(key, Value{Float3{static_cast<float>(v[0]), static_cast<float>(v[1]),
-                                             static_cast<float>(v[2])}});
-        }
-    }
-}
-
-Region Builder::read_domain(const JsonNode& node) {
-    node.check_keys({"min", "max", "walls", "wall_material"}, "domain");
-    Region region{node.at("min").vec3(), node.at("max").vec3()};
-    for (int axis = 0; axis < 3; ++axis) {
-        if (!(region.min[axis] < region.max[axis])) {
-            node.at("max").fail("must be greater than min in every component (min " +
-                                text(region.min) + ", max " + text(region.max) + ")");
-        }
-    }
-    return region;
-}
-
-void Builder::add_domain_walls(const JsonNode& node, DataSet& data_set, const SetState& state) {
-    bool sides[6] = {true, true, true, true, true, true};
-    if (const auto walls = node.find("walls")) {
-        if (walls->json().is_boolean()) {
-            std::fill(std::begin(sides), std::end(sides), walls->boolean());
-        } else if (walls->is_array()) {
-            std::fill(std::begin(sides), std::end(sides), false);
-            for (const JsonNode& side : walls->elements()) {
-                const std::string name = side.string();
-                const auto* found = std::find(std::begin(kWallSides), std::end(kWallSides), name);
-                if (found == std::end(kWallSides)) {
-                    side.fail("unknown wall '" + name + "' (valid: -x, +x, -y, +y, -z, +z)");
-                }
-                sides[found - std::begin(kWallSides)] = true;
-            }
-        } else {
-            walls->fail("expected true, false or a list of sides such as [\"-y\", \"+x\"], got " +
-                        walls->describe());
-        }
-    }
-    if (std::none_of(std::begin(sides), std::end(sides), [](bool b) { return b; })) {
-        return;
-    }
-    const std::uint32_t wall_material = material_or_default(node, "wall_material", state);
-    const Region& box = *state.domain;
-    for (std::size_t axis = 0; axis < 3; ++axis) {  // the order of dem::add_box_walls
-        Double3 normal{};
-        normal[axis] = 1;
-        if (sides[2 * axis]) {
-            dem::add_wall(data_set, {box.min, normal, wall_material});
-        }
-        normal[axis] = -1;
-        if (sides[2 * axis + 1]) {
-            dem::add_wall(data_set, {box.max, normal, wall_material});
-        }
-    }
-}
-
-void Builder::read_planes(const JsonNode& node, DataSet& data_set, const SetState& state) {
-    for (const JsonNode& entry : node.elements()) {
-        entry.check_keys({"point", "normal", "material"}, "a plane");
-        const Double3 point = entry.at("point").vec3();
-        const JsonNode normal_node = entry.at("normal");
-        const Double3 normal = normal_node.vec3();
-        if (normal[0] == 0 && normal[1] == 0 && normal[2] == 0) {
-            normal_node.fail("must not be zero");
-        }
-        const std::uint32_t m = material_or_default(entry, "material", state);
-        at_node(entry, [&] { return dem::add_wall(data_set, {point, normal, m}); });
-    }
-}
-
-// ---- groups ----
-
-RadiusRange read_radius(const JsonNode& node) {
-    if (node.is_number()) {
-        const double r = positive(node);
-        return {r, r};
-    }
-    if (!node.is_object()) {
-        node.fail("expected a number or {\"min\": r0, \"max\": r1}, got " + node.describe());
-    }
-    node.check_keys({"min", "max"}, "a radius range");
-    const double min = positive(node.at("min"));
-    const JsonNode max_node = node.at("max");
-    const double max = positive(max_node);
-    if (max < min) {
-        max_node.fail("must be >= min (" + text(min) + "), got " + max_node.describe());
-    }
-    return {min, max};
-}
-
-Region Builder::read_region(const JsonNode& generator, const SetState& state) const {
-    Region region;
-    for (const char* key : {"min", "max"}) {
-        Double3& corner = std::string_view(key) == "min" ? region.min : region.max;
-        if (const auto node = generator.find(key)) {
-            corner = node->vec3();
-        } else if (state.domain) {
-            corner = std::string_view(key) == "min" ? state.domain->min : state.domain->max;
-        } else {
-            generator.fail("missing required key '" + std::string(key) +
-                           "' (the data set has no domain to default to)");
-        }
-    }
-    for (int axis = 0; axis < 3; ++axis) {
-        if (!(region.min[axis] < region.max[axis])) {
-            generator.fail("the region needs min < max in every component (min " +
-                           text(region.min) + ", max " + text(region.max) + ")");
-        }
-        if (state.domain && (region.min[axis] < state.domain->min[axis] ||
-                             region.max[axis] > state.domain->max[axis])) {
-            generator.fail("the region " + text(region.min) + " – " + text(region.max) +
-                           " extends outside the domain " + text(state.domain->min) + " – " +
-                           text(state.domain->max));
-        }
-    }
-    return region;
-}
-
-// Overlaps of `added` with `existing` and with each other, above a relative tolerance that
-// ignores the rounding of spheres that touch exactly (lattices at spacing 2R).
-std::pair<std::size_t, double> count_overlaps(const std::vector<Ball>& existing,
-                                              const std::vector<Ball>& added) {
-    double max_radius = 0;
-    for (const auto* list : {&existing, &added}) {
-        for (const Ball& b : *list) {
-            max_radius = std::max(max_radius, b.radius);
-        }
-    }
-    if (added.empty() || max_radius == 0) {
-        return {0, 0.0};
-    }
-    OverlapGrid grid(max_radius);
-    for (const Ball& b : existing) {
-        grid.insert(b);
-    }
-    const double tolerance = 1e-9 * max_radius;
-    std::size_t count = 0;
-    double worst = 0;
-    for (const Ball& b : added) {
-        const double overlap = grid.max_overlap(b);
-        if (overlap > tolerance) {
-            ++count;
-            worst = std::max(worst, overlap);
-        }
-        grid.insert(b);
-    }
-    return {count, worst};
-}
-
-// One explicit sphere ("single" generator, or an element of "spheres" of a "list").
-dem::Sphere read_explicit_sphere(const JsonNode& node, const SphereDefaults& defaults,
-                                 Random& radius_random, Random& velocity_random,
-                                 const std::optional<Region>& domain,
-                                 const std::function<std::uint32_t(const JsonNode&)>& material) {
-    dem::Sphere s;
-    const JsonNode position = node.at("position");
-    s.position = position.vec3();
-    if (domain) {
-        for (int axis = 0; axis < 3; ++axis) {
-            if (s.position[axis] < domain->min[axis] || s.position[axis] > domain->max[axis]) {
-                position.fail("lies outside the domain " + text(domain->min) + " – " +
-                              text(domain->max));
-            }
-        }
-    }
-    if (const auto r = node.find("radius")) {
-        s.radius = static_cast<double>(positive_float(*r));
-    } else if (defaults.radius) {
-        s.radius = defaults.radius->sample(radius_random);
-    } else {
-        node.fail("missing required key 'radius' (no radius given for the group either)");
-    }
-    s.velocity = node.vec3("velocity", defaults.velocity);
-    for (double& v : s.velocity) {
-        v += velocity_random.uniform(-defaults.velocity_jitter, defaults.velocity_jitter);
-    }
-    s.angular_velocity = node.vec3("angular_velocity", defaults.angular_velocity);
-    if (const auto q = node.find("orientation")) {
-        const auto v = q->vec4();
-        const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
-        if (!(length > 0)) {
-            q->fail("must not be zero (a quaternion [x, y, z, w], normalised on loading)");
-        }
-        s.orientation = {static_cast<float>(v[0] / length), static_cast<float>(v[1] / length),
-                         static_cast<float>(v[2] / length), static_cast<float>(v[3] / length)};
-    }
-    s.material = node.has("material") ? material(node.at("material")) : defaults.material;
-    return s;
-}
-
-void Builder::read_group(const JsonNode& node, DataSet& data_set, SetState& state) {
-    node.check_keys({"name", "material", "radius", "generator"}, "a group");
-    const JsonNode name_node = node.find("name").value_or(node);
-    const std::string group = node.string("name", dem::kSpheres);
-    if (data_set.has_group(group)) {
-        if (data_set.group(group).type() != ObjectType::Sphere) {
-            name_node.fail("group '" + group + "' holds " +
-                           std::string(to_string(data_set.group(group).type())) +
-                           "s, not spheres; choose another name");
-        }
-    } else {
-        if (group.find('.') != std::string::npos) {
-            name_node.fail("group names must not contain '.'");
-        }
-        at_node(name_node, [&] { return &dem::add_sphere_group(data_set, group); });
-    }
-
-    SphereDefaults defaults;
-    defaults.material = material_or_default(node, "material", state);
-    if (const auto radius = node.find("radius")) {
-        defaults.radius = read_radius(*radius);
-    }
-    const JsonNode generator = node.at("generator");
-    if (!generator.is_object()) {
-        generator.fail("expected an object with a \"type\", got " + generator.describe());
-    }
-    const JsonNode type_node = generator.at("type");
-    const std::string type = type_node.string();
-    const std::vector<std::string> common = {"type", "seed", "velocity", "velocity_jitter",
-                                             "angular_velocity"};
-    const auto keys = [&common](std::initializer_list<const char*> more) {
-        std::vector<std::string> all = common;
-        all.insert(all.end(), more.begin(), more.end());
-        return all;
-    };
-    if (type == "cubic_lattice" || type == "hexagonal_close_packing") {
-        generator.check_keys(keys({"min", "max", "spacing", "count", "position_jitter"}), type);
-    } else if (type == "random_fill") {
-        generator.check_keys(keys({"min", "max", "count", "max_tries"}), type);
-    } else if (type == "single") {
-        generator.check_keys(keys({"position", "radius", "orientation", "material"}), type);
-    } else if (type == "list") {
-        generator.check_keys(keys({"spheres"}), type);
-    } else {
-        type_node.fail("unknown generator type '" + type +
-                       "' (valid: cubic_lattice, hexagonal_close_packing, random_fill, single, "
-                       "list)");
-    }
-
-    const std::uint64_t seed = generator.count("seed", fnv1a(node.path()));
-    defaults.velocity = generator.vec3("velocity", {});
-    defaults.velocity_jitter =
-        generator.has("velocity_jitter") ? non_negative(generator.at("velocity_jitter")) : 0.0;
-    defaults.angular_velocity = generator.vec3("angular_velocity", {});
-    Random radius_random = Random::stream(seed, 1);
-    Random velocity_random = Random::stream(seed, 3);
-    Random jitter_random = Random::stream(seed, 4);
-
-    GeneratorReport report;
-    report.data_set = state.name;
-    report.group = group;
-    report.path = node.path();
-    report.type = type;
-
-    std::vector<dem::Sphere> spheres;
-    bool overlaps_counted = false;
-    const auto make_sphere = [&](const Double3& centre, double radius) {
-        dem::Sphere s;
-        s.position = centre;
-        s.radius = radius;
-        s.material = defaults.material;
-        s.velocity = defaults.velocity;
-        for (double& v : s.velocity) {
-            v += velocity_random.uniform(-defaults.velocity_jitter, defaults.velocity_jitter);
-        }
-        s.angular_velocity = defaults.angular_velocity;
-        return s;
-    };
-
-    if (type == "cubic_lattice" || type == "hexagonal_close_packing") {
-        if (!defaults.radius) {
-            node.at("radius");  // throws "missing required key 'radius'"
-        }
-        const bool cubic = type == "cubic_lattice";
-        const Region region = read_region(generator, state);
-        const double jitter =
-            generator.has("position_jitter") ? non_negative(generator.at("position_jitter")) : 0.0;
-        // Two neighbours at distance s, each displaced by at most `jitter` per component, come
-        // no closer than s − 2·jitter on the cubic lattice (the axis neighbours are nearest) and
-        // s − 2√3·jitter in general (hcp).
-        const double jitter_reach = (cubic ? 2.0 : 2.0 * std::sqrt(3.0)) * jitter;
-        const double needed = 2 * defaults.radius->max + jitter_reach;
-        double spacing = needed;
-        if (const auto s = generator.find("spacing")) {
-            spacing = positive(*s);
-            if (spacing < needed * (1 - 1e-12)) {
-                s->fail("must be >= " + text(needed) + " (2 × the largest radius" +
-                        (jitter > 0
-                             ? std::string(" + ") + (cubic ? "2" : "2√3") + " × position_jitter"
-                             : std::string()) +
-                        ") so that spheres do not overlap (got " + s->describe() + ")");
-            }
-        }
-        std::optional<std::size_t> count;
-        if (const auto c = generator.find("count")) {
-            count = c->count();
-        }
-        const double margin = defaults.radius->max + jitter;
-        const std::vector<Double3> centres = at_node(generator, [&] {
-            const std::size_t cap = count ? *count : kMaxGeneratedSpheres;
-            return cubic ? cubic_lattice(region, spacing, margin, cap)
-                         : hexagonal_close_packing(region, spacing, margin, cap);
-        });
-        if (count && centres.size() < *count) {
-            generator.at("count").fail("the lattice in the region " + text(region.min) + " – " +
-                                       text(region.max) + " holds only " +
-                                       std::to_string(centres.size()) + " spheres, fewer than " +
-                                       std::to_string(*count));
-        }
-        report.requested = count ? *count : centres.size();
-        for (Double3 centre : centres) {
-            for (double& c : centre) {
-                c += jitter_random.uniform(-jitter, jitter);
-            }
-            spheres.push_back(make_sphere(centre, defaults.radius->sample(radius_random)));
-        }
-    } else if (type == "random_fill") {
-        if (!defaults.radius) {
-            node.at("radius");
-        }
-        const Region region = read_region(generator, state);
-        const std::size_t count = generator.at("count").count();
-        const std::size_t max_tries = generator.count("max_tries", 100);
-        if (max_tries == 0) {
-            generator.at("max_tries").fail("must be >= 1");
-        }
-        FillResult fill = at_node(generator, [&] {
-            return random_fill(region, count, *defaults.radius, max_tries, seed, state.balls);
-        });
-        report.requested = count;
-        report.placed_with_overlap = fill.placed_with_overlap;
-        report.max_overlap = fill.max_overlap;
-        report.tries = fill.tries;
-        overlaps_counted = true;
-        for (const Ball& ball : fill.balls) {
-            spheres.push_back(make_sphere(ball.centre, ball.radius));
-        }
-    } else {
-        const auto resolve = [this, &state](const JsonNode& n) { return material(n, state); };
-        if (type == "single") {
-            spheres.push_back(read_explicit_sphere(generator, defaults, radius_random,
-                                                   velocity_random, state.domain, resolve));
-        } else {
-            const JsonNode list = generator.at("spheres");
-            for (const JsonNode& entry : list.elements()) {
-                entry.check_keys({"position", "radius", "velocity", "angular_velocity",
-                                  "orientation", "material"},
-                                 "a sphere");
-                spheres.push_back(read_explicit_sphere(entry, defaults, radius_random,
-                                                       velocity_random, state.domain, resolve));
-            }
-        }
-        report.requested = spheres.size();
-    }
-
-    std::vector<Ball> balls;
-    balls.reserve(spheres.size());
-    for (const dem::Sphere& s : spheres) {
-        balls.push_back({s.position, s.radius});
-    }
-    if (!overlaps_counted) {
-        std::tie(report.placed_with_overlap, report.max_overlap) =
-            count_overlaps(state.balls, balls);
-    }
-    for (const dem::Sphere& s : spheres) {
-        at_node(node, [&] { return dem::add_sphere(data_set, s, group); });
-    }
-    state.balls.insert(state.balls.end(), balls.begin(), balls.end());
-    report.placed = spheres.size();
-    if (report.placed_with_overlap > 0) {
-        scene_.warnings.push_back(
-            source_ + ": " + node.path() + ": " + std::to_string(report.placed_with_overlap) +
-            " of " + std::to_string(report.placed) + " spheres overlap spheres placed before them" +
-            " (largest overlap " + text(report.max_overlap) + ")" +
-            (type == "random_fill" ? "; the region is crowded, raise max_tries or enlarge it"
-                                   : ""));
-    }
-    scene_.reports.push_back(std::move(report));
-}
-
-// ---- checks after building ----
-
-void Builder::check_time_step(DataSet& data_set, const SetState& state) {
-    const double dt = data_set.parameters().as<float>("dt");
-    // The lightest sphere of each material: the shortest contacts.
-    std::map<std::uint32_t, double> lightest;
-    for (ObjectGroup* group : data_set.groups_of_type(ObjectType::Sphere)) {
-        const auto masses = group->attribute("mass").values<float>();
-        const auto materials = group->attribute("material").values<std::uint32_t>();
-        for (std::size_t i = 0; i < group->size(); ++i) {
-            auto [entry, inserted] = lightest.try_emplace(materials[i], masses[i]);
-            if (!inserted) {
-                entry->second = std::min(entry->second, static_cast<double>(masses[i]));
-            }
-        }
-    }
-    std::set<std::uint32_t> wall_materials;
-    for (ObjectGroup* group : data_set.groups_of_type(ObjectType::Plane)) {
-        for (const std::uint32_t m : group->attribute("material").values<std::uint32_t>()) {
-            wall_materials.insert(m);
-        }
-    }
-    struct Worst {
-        double contact_time = std::numeric_limits<double>::infinity();
-        std::string pair;
-        double mass = 0;
-    } worst;
-    const auto consider = [&](std::uint32_t a, std::uint32_t b, double m_eff, double mass,
-                              bool wall) {
-        const auto pair = dem::combine(dem::material(data_set, a), dem::material(data_set, b));
-        if (!(pair.stiffness > 0)) {
-            return;
-        }
-        const double t_c = contact_time(pair.stiffness, pair.normal_damping, m_eff);
-        if (t_c < worst.contact_time) {
-            worst = {t_c, state.materials[a] + "–" + state.materials[b] + (wall ? " (wall)" : ""),
-                     mass};
-        }
-    };
-    for (auto i = lightest.begin(); i != lightest.end(); ++i) {
-        for (auto j = i; j != lightest.end(); ++j) {
-            const double m_eff = i->second * j->second / (i->second + j->second);
-            consider(i->first, j->first, m_eff, std::min(i->second, j->second), false);
-        }
-        for (const std::uint32_t w : wall_materials) {
-            consider(i->first, w, i->second, i->second, true);
-        }
-    }
-    const double limit = worst.contact_time / kStepsPerContact;
-    if (dt > limit) {
-        scene_.warnings.push_back(
-            source_ + ": " + state.path + " ('" + state.name + "'): dt = " + text(dt) +
-            " s is above t_c/20 = " + text(limit) + " s for " + worst.pair +
-            " contacts (contact time t_c = " + text(worst.contact_time) +
-            " s for the lightest sphere, m = " + text(worst.mass) +
-            " kg); contacts are under-resolved and the run may blow up: use dt <= " + text(limit) +
-            " or softer springs");
-    }
-}
 
 // ---- data sets and the scene ----
 
-DataSet Builder::build_data_set(const JsonNode& node, SetState& state) {
+DataSet Builder::build_data_set(const JsonNode& node, dem::SceneDataSet& state) {
     node.check_keys(
         {"name", "base", "parameters", "domain", "planes", "materials", "groups", "labsphere"},
         "a data set");
@@ -684,7 +59,7 @@ DataSet Builder::build_data_set(const JsonNode& node, SetState& state) {
     if (state.name.empty()) {
         name_node.fail("must not be empty");
     }
-    for (const SetState& other : states_) {
+    for (const dem::SceneDataSet& other : states_) {
         if (other.name == state.name) {
             name_node.fail("duplicate data set name '" + state.name + "' (also " + other.path +
                            ")");
@@ -694,11 +69,12 @@ DataSet Builder::build_data_set(const JsonNode& node, SetState& state) {
     std::optional<DataSet> built;
     if (const auto base = node.find("base")) {
         const std::string base_name = base->string();
-        const auto found = std::find_if(states_.begin(), states_.end(),
-                                        [&](const SetState& s) { return s.name == base_name; });
+        const auto found =
+            std::find_if(states_.begin(), states_.end(),
+                         [&](const dem::SceneDataSet& s) { return s.name == base_name; });
         if (found == states_.end()) {
             std::vector<std::string> earlier;
-            for (const SetState& s : states_) {
+            for (const dem::SceneDataSet& s : states_) {
                 earlier.push_back(s.name);
             }
             base->fail("unknown data set '" + base_name +
@@ -715,43 +91,12 @@ DataSet Builder::build_data_set(const JsonNode& node, SetState& state) {
         state.domain = found->domain;
         state.balls = found->balls;
         if (const auto parameters = node.find("parameters")) {
-            override_parameters(*parameters, *built);
+            dem::override_parameters(*parameters, *built);
         }
     } else {
-        dem::StepParameters parameters;
-        if (const auto p = node.find("parameters")) {
-            read_parameters(*p, parameters);
-        }
-        if (const auto domain = node.find("domain")) {
-            state.domain = read_domain(*domain);
-            parameters.domain_min = state.domain->min;
-            parameters.domain_max = state.domain->max;
-        }
-        built.emplace(state.name);
-        dem::make_dem_data_set(*built, parameters);
+        built.emplace(dem::read_new_data_set(node, state));
     }
-    DataSet& data_set = *built;
-    if (const auto materials = node.find("materials")) {
-        read_materials(*materials, data_set, state);
-    }
-    if (const auto domain = node.find("domain")) {
-        add_domain_walls(*domain, data_set, state);
-    }
-    if (const auto planes = node.find("planes")) {
-        read_planes(*planes, data_set, state);
-    }
-    if (const auto groups = node.find("groups")) {
-        for (const JsonNode& group : groups->elements()) {
-            read_group(group, data_set, state);
-        }
-    }
-    if (const auto labsphere = node.find("labsphere")) {  // docs/labsphere.md
-        labsphere::read_labsphere_section(*labsphere, data_set,
-                                          [&](const JsonNode& owner, std::string_view key) {
-                                              return material_or_default(owner, key, state);
-                                          });
-    }
-    check_time_step(data_set, state);
+    dem::read_data_set_sections(node, *built, state, scene_);
     return std::move(*built);
 }
 
@@ -797,11 +142,12 @@ void Builder::read_run(const JsonNode& node) {
     if (const auto program = node.find("program")) {
         run.program = program->string();
         if (scene_.simulator == "sph") {
-            if (*run.program != "readable" && *run.program != "fast") {
-                program->fail("unknown SPH program '" + *run.program + "' (readable, fast)");
+            if (!is_one_of(*run.program, kSphPrograms)) {
+                program->fail("unknown SPH program '" + *run.program + "' (" + join(kSphPrograms) +
+                              ")");
             }
-        } else if (*run.program != "thesis" && *run.program != "fused" && *run.program != "fast") {
-            program->fail("unknown program '" + *run.program + "' (thesis, fused, fast)");
+        } else if (!is_one_of(*run.program, kDemPrograms)) {
+            program->fail("unknown program '" + *run.program + "' (" + join(kDemPrograms) + ")");
         }
     }
     if (const auto output = node.find("output")) {
@@ -856,8 +202,9 @@ void Builder::build(const JsonNode& root) {
     scene_.description = root.string("description", "");
     if (const auto simulator = root.find("simulator")) {
         scene_.simulator = simulator->string();
-        if (scene_.simulator != "dem" && scene_.simulator != "sph") {
-            simulator->fail("unknown simulator '" + scene_.simulator + "' (dem, sph)");
+        if (!is_one_of(scene_.simulator, kSimulators)) {
+            simulator->fail("unknown simulator '" + scene_.simulator + "' (" + join(kSimulators) +
+                            ")");
         }
     }
     if (scene_.simulator == "sph") {  // one fluid data set from a generator (docs/sph.md)
@@ -879,7 +226,7 @@ void Builder::build(const JsonNode& root) {
         datasets.fail("needs at least one data set");
     }
     for (const JsonNode& entry : datasets.elements()) {
-        SetState state;
+        dem::SceneDataSet state;
         DataSet data_set = build_data_set(entry, state);
         scene_.material_names[state.name] = state.materials;
         scene_.data_sets.add(std::move(data_set));

@@ -14,12 +14,7 @@ using scene::JsonNode;
 
 double positive(const JsonNode& node, std::string_view key, double fallback) {
     const auto found = node.find(key);
-    if (!found)
-        return fallback;
-    const double value = found->number();
-    if (!(value > 0))
-        found->fail("must be > 0 (got " + found->describe() + ")");
-    return value;
+    return found ? scene::positive(*found) : fallback;
 }
 
 EquationOfState read_eos(const JsonNode& node, EquationOfState fallback) {
@@ -96,15 +91,6 @@ DataSet read_sph_section(const JsonNode& node) {
     const auto generator_node = node.at("generator");
     const std::string generator = generator_node.string();
     DataSet set(node.string("name", generator));
-    const auto build = [&](auto&& run) {
-        try {
-            run();
-        } catch (const scene::InputError&) {
-            throw;
-        } catch (const Error& error) {
-            node.fail(error.what());
-        }
-    };
     if (generator == "dam_break") {
         DamBreakSpec spec;
         read_fluid_keys(node,
@@ -117,13 +103,13 @@ DataSet read_sph_section(const JsonNode& node) {
         spec.tank_length = positive(node, "tank_length", spec.tank_length);
         spec.tank_height = positive(node, "tank_height", spec.tank_height);
         spec.artificial_viscosity = node.number("artificial_viscosity", spec.artificial_viscosity);
-        build([&] { build_dam_break(set, spec); });
+        scene::at_node(node, [&] { build_dam_break(set, spec); });
     } else if (generator == "hydrostatic_column") {
         HydrostaticSpec spec;
         read_fluid_keys(node, {"width", "height"}, generator, spec);
         spec.width = positive(node, "width", spec.width);
         spec.height = positive(node, "height", spec.height);
-        build([&] { build_hydrostatic_column(set, spec); });
+        scene::at_node(node, [&] { build_hydrostatic_column(set, spec); });
     } else if (generator == "drop_into_tank") {
         DropSpec spec;
         read_fluid_keys(node,
@@ -134,7 +120,7 @@ DataSet read_sph_section(const JsonNode& node) {
         spec.pool_depth = positive(node, "pool_depth", spec.pool_depth);
         spec.drop_size = positive(node, "drop_size", spec.drop_size);
         spec.drop_height = positive(node, "drop_height", spec.drop_height);
-        build([&] { build_drop_into_tank(set, spec); });
+        scene::at_node(node, [&] { build_drop_into_tank(set, spec); });
     } else {
         generator_node.fail("unknown SPH generator '" + generator +
                             "' (dam_break, hydrostatic_column, drop_into_tank)");

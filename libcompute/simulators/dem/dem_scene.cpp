@@ -1,0 +1,745 @@
+// dem_scene.cpp — see dem_scene.hpp and docs/scene-format.md.
+//
+// The group reader is driven by one table of generators (kGenerators): each entry names its
+// type, its keys besides the common ones and the function that places its spheres, so the key
+// checks and the "valid: ..." message of an unknown type come from the same list.
+#include "libcompute/simulators/dem/dem_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <string_view>
+#include <tuple>
+#include <utility>
+
+#include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/dem/dem_data.hpp"
+#include "libcompute/simulators/labsphere/labsphere_scene.hpp"
+#include "libcompute/simulators/scene/contact_estimates.hpp"
+
+namespace viper::dem {
+
+namespace {
+
+using scene::at_node;
+using scene::Ball;
+using scene::join;
+using scene::JsonNode;
+using scene::non_negative;
+using scene::non_negative_float;
+using scene::positive;
+using scene::positive_float;
+using scene::Random;
+using scene::Region;
+using scene::text;
+
+std::uint64_t fnv1a(std::string_view bytes) {
+    std::uint64_t hash = 0xcbf29ce484222325ULL;
+    for (const char c : bytes) {
+        hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+    }
+    return hash;
+}
+
+// ---- parameters and domain ----
+
+// "parameters": the time step and the vectors of StepParameters.
+struct VectorParameter {
+    const char* key;  // also the data-model parameter name
+    Double3 StepParameters::*member;
+};
+const VectorParameter kVectorParameters[] = {{"gravity", &StepParameters::gravity},
+                                             {"external_force", &StepParameters::external_force}};
+
+void check_parameter_keys(const JsonNode& node) {
+    std::vector<std::string> keys = {"dt"};
+    for (const VectorParameter& vector : kVectorParameters) {
+        keys.emplace_back(vector.key);
+    }
+    node.check_keys(keys, "parameters");
+}
+
+void read_parameters(const JsonNode& node, StepParameters& p) {
+    check_parameter_keys(node);
+    if (const auto dt = node.find("dt")) {
+        p.dt = positive_float(*dt);
+    }
+    for (const VectorParameter& vector : kVectorParameters) {
+        p.*vector.member = node.vec3(vector.key, p.*vector.member);
+    }
+}
+
+Region read_domain(const JsonNode& node) {
+    node.check_keys({"min", "max", "walls", "wall_material"}, "domain");
+    Region region{node.at("min").vec3(), node.at("max").vec3()};
+    for (int axis = 0; axis < 3; ++axis) {
+        if (!(region.min[axis] < region.max[axis])) {
+            node.at("max").fail("must be greater than min in every component (min " +
+                                text(region.min) + ", max " + text(region.max) + ")");
+        }
+    }
+    return region;
+}
+
+// ---- materials ----
+
+std::uint32_t material_named(const JsonNode& node, const SceneDataSet& state) {
+    const std::string name = node.string();
+    const auto found = std::find(state.materials.begin(), state.materials.end(), name);
+    if (found == state.materials.end()) {
+        if (state.materials.empty()) {
+            node.fail("unknown material '" + name + "' (data set '" + state.name +
+                      "' defines no materials; add them under " + state.path + ".materials)");
+        }
+        node.fail("unknown material '" + name + "' (known materials: " + join(state.materials) +
+                  ")");
+    }
+    return static_cast<std::uint32_t>(found - state.materials.begin());
+}
+
+std::uint32_t material_or_default(const JsonNode& owner, std::string_view key,
+                                  const SceneDataSet& state) {
+    if (const auto node = owner.find(key)) {
+        return material_named(*node, state);
+    }
+    if (state.materials.empty()) {
+        owner.fail("needs a material, but data set '" + state.name +
+                   "' defines none (add them under " + state.path + ".materials)");
+    }
+    return 0;  // the first material
+}
+
+// The keys of a material besides "name"; each is also the data-model attribute name.
+struct MaterialField {
+    const char* key;
+    float Material::*member;
+    bool required;  // a new material needs it, and it must be > 0 (else >= 0)
+};
+const MaterialField kMaterialFields[] = {
+    {"density", &Material::density, true},
+    {"stiffness", &Material::stiffness, true},
+    {"normal_damping", &Material::normal_damping, false},
+    {"tangential_damping", &Material::tangential_damping, false},
+    {"friction", &Material::friction, false},
+};
+
+void read_materials(const JsonNode& node, DataSet& data_set, SceneDataSet& state) {
+    std::vector<std::string> keys = {"name"};
+    for (const MaterialField& field : kMaterialFields) {
+        keys.emplace_back(field.key);
+    }
+    const std::size_t inherited = state.materials.size();
+    for (const JsonNode& entry : node.elements()) {
+        entry.check_keys(keys, "a material");
+        const JsonNode name_node = entry.at("name");
+        const std::string name = name_node.string();
+        if (name.empty()) {
+            name_node.fail("must not be empty");
+        }
+        const auto found = std::find(state.materials.begin(), state.materials.end(), name);
+        const auto index = static_cast<std::size_t>(found - state.materials.begin());
+        if (found != state.materials.end() && index >= inherited) {
+            name_node.fail("duplicate material name '" + name + "' (also " + node.path() + "[" +
+                           std::to_string(index - inherited) + "])");
+        }
+        const bool override_inherited = found != state.materials.end();
+        Material m = override_inherited ? dem::material(data_set, static_cast<std::uint32_t>(index))
+                                        : Material{};
+        // New materials need their density and stiffness; inherited ones change what is given.
+        for (const MaterialField& field : kMaterialFields) {
+            std::optional<JsonNode> value = entry.find(field.key);
+            if (!value && field.required && !override_inherited) {
+                value = entry.at(field.key);  // throws "missing required key"
+            }
+            if (value) {
+                m.*field.member =
+                    field.required ? positive_float(*value) : non_negative_float(*value);
+            }
+        }
+        if (!override_inherited) {
+            at_node(entry, [&] { return add_material(data_set, m); });
+            state.materials.push_back(name);
+            continue;
+        }
+        auto& materials = data_set.materials();
+        for (const MaterialField& field : kMaterialFields) {
+            materials.attribute(field.key).set(index, Value{m.*field.member});
+        }
+    }
+}
+
+// ---- walls and planes ----
+
+// The sides of "domain.walls", in the order of dem::add_box_walls.
+constexpr std::string_view kWallSides[6] = {"-x", "+x", "-y", "+y", "-z", "+z"};
+
+void add_domain_walls(const JsonNode& node, DataSet& data_set, const SceneDataSet& state) {
+    bool sides[6] = {true, true, true, true, true, true};
+    if (const auto walls = node.find("walls")) {
+        if (walls->json().is_boolean()) {
+            std::fill(std::begin(sides), std::end(sides), walls->boolean());
+        } else if (walls->is_array()) {
+            std::fill(std::begin(sides), std::end(sides), false);
+            for (const JsonNode& side : walls->elements()) {
+                const std::string name = side.string();
+                const auto* found = std::find(std::begin(kWallSides), std::end(kWallSides), name);
+                if (found == std::end(kWallSides)) {
+                    side.fail("unknown wall '" + name + "' (valid: " + join(kWallSides) + ")");
+                }
+                sides[found - std::begin(kWallSides)] = true;
+            }
+        } else {
+            walls->fail("expected true, false or a list of sides such as [\"-y\", \"+x\"], got " +
+                        walls->describe());
+        }
+    }
+    if (std::none_of(std::begin(sides), std::end(sides), [](bool b) { return b; })) {
+        return;
+    }
+    const std::uint32_t wall_material = material_or_default(node, "wall_material", state);
+    const Region& box = *state.domain;
+    for (std::size_t axis = 0; axis < 3; ++axis) {  // the order of dem::add_box_walls
+        Double3 normal{};
+        normal[axis] = 1;
+        if (sides[2 * axis]) {
+            add_wall(data_set, {box.min, normal, wall_material});
+        }
+        normal[axis] = -1;
+        if (sides[2 * axis + 1]) {
+            add_wall(data_set, {box.max, normal, wall_material});
+        }
+    }
+}
+
+void read_planes(const JsonNode& node, DataSet& data_set, const SceneDataSet& state) {
+    for (const JsonNode& entry : node.elements()) {
+        entry.check_keys({"point", "normal", "material"}, "a plane");
+        const Double3 point = entry.at("point").vec3();
+        const JsonNode normal_node = entry.at("normal");
+        const Double3 normal = normal_node.vec3();
+        if (normal[0] == 0 && normal[1] == 0 && normal[2] == 0) {
+            normal_node.fail("must not be zero");
+        }
+        const std::uint32_t m = material_or_default(entry, "material", state);
+        at_node(entry, [&] { return add_wall(data_set, {point, normal, m}); });
+    }
+}
+
+// ---- groups: what every generator reads ----
+
+struct SphereDefaults {
+    std::uint32_t material = 0;
+    std::optional<scene::RadiusRange> radius;
+    Double3 velocity{};
+    double velocity_jitter = 0;
+    Double3 angular_velocity{};
+};
+
+scene::RadiusRange read_radius(const JsonNode& node) {
+    if (node.is_number()) {
+        const double r = positive(node);
+        return {r, r};
+    }
+    if (!node.is_object()) {
+        node.fail("expected a number or {\"min\": r0, \"max\": r1}, got " + node.describe());
+    }
+    node.check_keys({"min", "max"}, "a radius range");
+    const double min = positive(node.at("min"));
+    const JsonNode max_node = node.at("max");
+    const double max = positive(max_node);
+    if (max < min) {
+        max_node.fail("must be >= min (" + text(min) + "), got " + max_node.describe());
+    }
+    return {min, max};
+}
+
+// What a generator works with: its entry, the group's defaults and the data set so far.
+struct GeneratorInput {
+    const JsonNode& group;
+    const JsonNode& generator;
+    const SphereDefaults& defaults;
+    const SceneDataSet& state;
+    std::uint64_t seed;
+    // Independent streams of the seed (generators.hpp): radii, velocities, position jitter.
+    Random& radius_random;
+    Random& velocity_random;
+    Random& jitter_random;
+};
+
+Region read_region(const GeneratorInput& in) {
+    const std::optional<Region>& domain = in.state.domain;
+    Region region;
+    for (const char* key : {"min", "max"}) {
+        Double3& corner = std::string_view(key) == "min" ? region.min : region.max;
+        if (const auto node = in.generator.find(key)) {
+            corner = node->vec3();
+        } else if (domain) {
+            corner = std::string_view(key) == "min" ? domain->min : domain->max;
+        } else {
+            in.generator.fail("missing required key '" + std::string(key) +
+                              "' (the data set has no domain to default to)");
+        }
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+        if (!(region.min[axis] < region.max[axis])) {
+            in.generator.fail("the region needs min < max in every component (min " +
+                              text(region.min) + ", max " + text(region.max) + ")");
+        }
+        if (domain &&
+            (region.min[axis] < domain->min[axis] || region.max[axis] > domain->max[axis])) {
+            in.generator.fail("the region " + text(region.min) + " – " + text(region.max) +
+                              " extends outside the domain " + text(domain->min) + " – " +
+                              text(domain->max));
+        }
+    }
+    return region;
+}
+
+// A generated sphere: the group's material and (jittered) velocities.
+Sphere generated_sphere(const GeneratorInput& in, const Double3& centre, double radius) {
+    Sphere s;
+    s.position = centre;
+    s.radius = radius;
+    s.material = in.defaults.material;
+    s.velocity = in.defaults.velocity;
+    for (double& v : s.velocity) {
+        v += in.velocity_random.uniform(-in.defaults.velocity_jitter, in.defaults.velocity_jitter);
+    }
+    s.angular_velocity = in.defaults.angular_velocity;
+    return s;
+}
+
+// One explicit sphere ("single" generator, or an element of "spheres" of a "list").
+Sphere read_explicit_sphere(const JsonNode& node, const GeneratorInput& in) {
+    const SphereDefaults& defaults = in.defaults;
+    const std::optional<Region>& domain = in.state.domain;
+    Sphere s;
+    const JsonNode position = node.at("position");
+    s.position = position.vec3();
+    if (domain) {
+        for (int axis = 0; axis < 3; ++axis) {
+            if (s.position[axis] < domain->min[axis] || s.position[axis] > domain->max[axis]) {
+                position.fail("lies outside the domain " + text(domain->min) + " – " +
+                              text(domain->max));
+            }
+        }
+    }
+    if (const auto r = node.find("radius")) {
+        s.radius = static_cast<double>(positive_float(*r));
+    } else if (defaults.radius) {
+        s.radius = defaults.radius->sample(in.radius_random);
+    } else {
+        node.fail("missing required key 'radius' (no radius given for the group either)");
+    }
+    s.velocity = node.vec3("velocity", defaults.velocity);
+    for (double& v : s.velocity) {
+        v += in.velocity_random.uniform(-defaults.velocity_jitter, defaults.velocity_jitter);
+    }
+    s.angular_velocity = node.vec3("angular_velocity", defaults.angular_velocity);
+    if (const auto q = node.find("orientation")) {
+        const auto v = q->vec4();
+        const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+        if (!(length > 0)) {
+            q->fail("must not be zero (a quaternion [x, y, z, w], normalised on loading)");
+        }
+        s.orientation = {static_cast<float>(v[0] / length), static_cast<float>(v[1] / length),
+                         static_cast<float>(v[2] / length), static_cast<float>(v[3] / length)};
+    }
+    s.material =
+        node.has("material") ? material_named(node.at("material"), in.state) : defaults.material;
+    return s;
+}
+
+// ---- groups: the generators ----
+
+// The lattices differ in how close jittered neighbours come and in where the centres lie.
+struct Lattice {
+    // Two neighbours at distance s, each displaced by at most `jitter` per component, come no
+    // closer than s − 2·jitter on the cubic lattice (the axis neighbours are nearest) and
+    // s − 2√3·jitter in general (hcp).
+    double jitter_factor;
+    const char* jitter_factor_text;
+    std::vector<Double3> (*centres)(const Region&, double spacing, double margin,
+                                    std::size_t max_count);
+};
+
+std::vector<Sphere> place_lattice(const GeneratorInput& in, scene::GeneratorReport& report,
+                                  const Lattice& lattice) {
+    const JsonNode& generator = in.generator;
+    const scene::RadiusRange& radius = *in.defaults.radius;
+    const Region region = read_region(in);
+    const double jitter =
+        generator.has("position_jitter") ? non_negative(generator.at("position_jitter")) : 0.0;
+    const double jitter_reach = lattice.jitter_factor * jitter;
+    const double needed = 2 * radius.max + jitter_reach;
+    double spacing = needed;
+    if (const auto s = generator.find("spacing")) {
+        spacing = positive(*s);
+        if (spacing < needed * (1 - 1e-12)) {
+            s->fail("must be >= " + text(needed) + " (2 × the largest radius" +
+                    (jitter > 0
+                         ? std::string(" + ") + lattice.jitter_factor_text + " × position_jitter"
+                         : std::string()) +
+                    ") so that spheres do not overlap (got " + s->describe() + ")");
+        }
+    }
+    std::optional<std::size_t> count;
+    if (const auto c = generator.find("count")) {
+        count = c->count();
+    }
+    const double margin = radius.max + jitter;
+    const std::vector<Double3> centres = at_node(generator, [&] {
+        return lattice.centres(region, spacing, margin,
+                               count ? *count : scene::kMaxGeneratedSpheres);
+    });
+    if (count && centres.size() < *count) {
+        generator.at("count").fail("the lattice in the region " + text(region.min) + " – " +
+                                   text(region.max) + " holds only " +
+                                   std::to_string(centres.size()) + " spheres, fewer than " +
+                                   std::to_string(*count));
+    }
+    report.requested = count ? *count : centres.size();
+    std::vector<Sphere> spheres;
+    for (Double3 centre : centres) {
+        for (double& c : centre) {
+            c += in.jitter_random.uniform(-jitter, jitter);
+        }
+        spheres.push_back(generated_sphere(in, centre, radius.sample(in.radius_random)));
+    }
+    return spheres;
+}
+
+std::vector<Sphere> place_cubic_lattice(const GeneratorInput& in, scene::GeneratorReport& report) {
+    return place_lattice(in, report, {2.0, "2", scene::cubic_lattice});
+}
+
+std::vector<Sphere> place_hexagonal_close_packing(const GeneratorInput& in,
+                                                  scene::GeneratorReport& report) {
+    return place_lattice(in, report, {2.0 * std::sqrt(3.0), "2√3", scene::hexagonal_close_packing});
+}
+
+// Random insertion around every sphere placed before (thesis §6.6); counts its own overlaps.
+std::vector<Sphere> place_random_fill(const GeneratorInput& in, scene::GeneratorReport& report) {
+    const JsonNode& generator = in.generator;
+    const Region region = read_region(in);
+    const std::size_t count = generator.at("count").count();
+    const std::size_t max_tries = generator.count("max_tries", 100);
+    if (max_tries == 0) {
+        generator.at("max_tries").fail("must be >= 1");
+    }
+    scene::FillResult fill = at_node(generator, [&] {
+        return scene::random_fill(region, count, *in.defaults.radius, max_tries, in.seed,
+                                  in.state.balls);
+    });
+    report.requested = count;
+    report.placed_with_overlap = fill.placed_with_overlap;
+    report.max_overlap = fill.max_overlap;
+    report.tries = fill.tries;
+    std::vector<Sphere> spheres;
+    for (const Ball& ball : fill.balls) {
+        spheres.push_back(generated_sphere(in, ball.centre, ball.radius));
+    }
+    return spheres;
+}
+
+std::vector<Sphere> place_single(const GeneratorInput& in, scene::GeneratorReport& report) {
+    std::vector<Sphere> spheres{read_explicit_sphere(in.generator, in)};
+    report.requested = spheres.size();
+    return spheres;
+}
+
+// The keys of one explicit sphere (an element of a list's "spheres").
+const std::vector<std::string> kSphereKeys = {"position",         "radius",      "velocity",
+                                              "angular_velocity", "orientation", "material"};
+
+std::vector<Sphere> place_list(const GeneratorInput& in, scene::GeneratorReport& report) {
+    std::vector<Sphere> spheres;
+    for (const JsonNode& entry : in.generator.at("spheres").elements()) {
+        entry.check_keys(kSphereKeys, "a sphere");
+        spheres.push_back(read_explicit_sphere(entry, in));
+    }
+    report.requested = spheres.size();
+    return spheres;
+}
+
+// The keys every generator has.
+const std::vector<std::string> kCommonGeneratorKeys = {"type", "seed", "velocity",
+                                                       "velocity_jitter", "angular_velocity"};
+const std::vector<std::string> kLatticeKeys = {"min", "max", "spacing", "count", "position_jitter"};
+
+struct Generator {
+    std::string_view type;
+    std::vector<std::string> keys;  // besides kCommonGeneratorKeys
+    bool needs_group_radius;        // its spheres take the group's "radius"
+    // random_fill draws around the spheres placed before and counts its overlaps itself; the
+    // others' are counted afterwards, against everything placed before.
+    bool counts_own_overlaps;
+    std::string_view overlap_advice;  // appended to the overlap warning
+    std::vector<Sphere> (*place)(const GeneratorInput&, scene::GeneratorReport&);
+};
+
+// The generators, in the order of docs/scene-format.md and of the "valid: ..." message.
+const Generator kGenerators[] = {
+    {"cubic_lattice", kLatticeKeys, true, false, "", place_cubic_lattice},
+    {"hexagonal_close_packing", kLatticeKeys, true, false, "", place_hexagonal_close_packing},
+    {"random_fill",
+     {"min", "max", "count", "max_tries"},
+     true,
+     true,
+     "; the region is crowded, raise max_tries or enlarge it",
+     place_random_fill},
+    // A sphere's keys at the top level (velocity and angular_velocity are common keys).
+    {"single", {"position", "radius", "orientation", "material"}, false, false, "", place_single},
+    {"list", {"spheres"}, false, false, "", place_list},
+};
+
+// The generator `type_node` names; else an error listing the valid types.
+const Generator& generator_named(const JsonNode& type_node) {
+    const std::string type = type_node.string();
+    std::vector<std::string> types;
+    for (const Generator& generator : kGenerators) {
+        if (generator.type == type) {
+            return generator;
+        }
+        types.emplace_back(generator.type);
+    }
+    type_node.fail("unknown generator type '" + type + "' (valid: " + join(types) + ")");
+}
+
+// Overlaps of `added` with `existing` and with each other, above a relative tolerance that
+// ignores the rounding of spheres that touch exactly (lattices at spacing 2R).
+std::pair<std::size_t, double> count_overlaps(const std::vector<Ball>& existing,
+                                              const std::vector<Ball>& added) {
+    double max_radius = 0;
+    for (const auto* list : {&existing, &added}) {
+        for (const Ball& b : *list) {
+            max_radius = std::max(max_radius, b.radius);
+        }
+    }
+    if (added.empty() || max_radius == 0) {
+        return {0, 0.0};
+    }
+    scene::OverlapGrid grid(max_radius);
+    for (const Ball& b : existing) {
+        grid.insert(b);
+    }
+    const double tolerance = 1e-9 * max_radius;
+    std::size_t count = 0;
+    double worst = 0;
+    for (const Ball& b : added) {
+        const double overlap = grid.max_overlap(b);
+        if (overlap > tolerance) {
+            ++count;
+            worst = std::max(worst, overlap);
+        }
+        grid.insert(b);
+    }
+    return {count, worst};
+}
+
+// ---- groups ----
+
+// The sphere group a group entry fills: made when new, refused when another kind's.
+std::string sphere_group(const JsonNode& node, DataSet& data_set) {
+    const JsonNode name_node = node.find("name").value_or(node);
+    const std::string group = node.string("name", kSpheres);
+    if (data_set.has_group(group)) {
+        if (data_set.group(group).type() != ObjectType::Sphere) {
+            name_node.fail("group '" + group + "' holds " +
+                           std::string(to_string(data_set.group(group).type())) +
+                           "s, not spheres; choose another name");
+        }
+    } else {
+        if (group.find('.') != std::string::npos) {
+            name_node.fail("group names must not contain '.'");
+        }
+        at_node(name_node, [&] { return &add_sphere_group(data_set, group); });
+    }
+    return group;
+}
+
+void read_group(const JsonNode& node, DataSet& data_set, SceneDataSet& state, scene::Scene& scene) {
+    node.check_keys({"name", "material", "radius", "generator"}, "a group");
+    const std::string group = sphere_group(node, data_set);
+
+    SphereDefaults defaults;
+    defaults.material = material_or_default(node, "material", state);
+    if (const auto radius = node.find("radius")) {
+        defaults.radius = read_radius(*radius);
+    }
+    const JsonNode generator = node.at("generator");
+    if (!generator.is_object()) {
+        generator.fail("expected an object with a \"type\", got " + generator.describe());
+    }
+    const Generator& kind = generator_named(generator.at("type"));
+    std::vector<std::string> keys = kCommonGeneratorKeys;
+    keys.insert(keys.end(), kind.keys.begin(), kind.keys.end());
+    generator.check_keys(keys, kind.type);
+
+    const std::uint64_t seed = generator.count("seed", fnv1a(node.path()));
+    defaults.velocity = generator.vec3("velocity", {});
+    defaults.velocity_jitter =
+        generator.has("velocity_jitter") ? non_negative(generator.at("velocity_jitter")) : 0.0;
+    defaults.angular_velocity = generator.vec3("angular_velocity", {});
+    Random radius_random = Random::stream(seed, 1);
+    Random velocity_random = Random::stream(seed, 3);
+    Random jitter_random = Random::stream(seed, 4);
+
+    scene::GeneratorReport report;
+    report.data_set = state.name;
+    report.group = group;
+    report.path = node.path();
+    report.type = std::string(kind.type);
+
+    if (kind.needs_group_radius && !defaults.radius) {
+        node.at("radius");  // throws "missing required key 'radius'"
+    }
+    const GeneratorInput input{node, generator,     defaults,        state,
+                               seed, radius_random, velocity_random, jitter_random};
+    const std::vector<Sphere> spheres = kind.place(input, report);
+
+    std::vector<Ball> balls;
+    balls.reserve(spheres.size());
+    for (const Sphere& s : spheres) {
+        balls.push_back({s.position, s.radius});
+    }
+    if (!kind.counts_own_overlaps) {
+        std::tie(report.placed_with_overlap, report.max_overlap) =
+            count_overlaps(state.balls, balls);
+    }
+    for (const Sphere& s : spheres) {
+        at_node(node, [&] { return add_sphere(data_set, s, group); });
+    }
+    state.balls.insert(state.balls.end(), balls.begin(), balls.end());
+    report.placed = spheres.size();
+    if (report.placed_with_overlap > 0) {
+        scene.warnings.push_back(
+            scene.source + ": " + node.path() + ": " + std::to_string(report.placed_with_overlap) +
+            " of " + std::to_string(report.placed) + " spheres overlap spheres placed before them" +
+            " (largest overlap " + text(report.max_overlap) + ")" +
+            std::string(kind.overlap_advice));
+    }
+    scene.reports.push_back(std::move(report));
+}
+
+// ---- checks after building ----
+
+void check_time_step(DataSet& data_set, const SceneDataSet& state, scene::Scene& scene) {
+    const double dt = data_set.parameters().as<float>("dt");
+    // The lightest sphere of each material: the shortest contacts.
+    std::map<std::uint32_t, double> lightest;
+    for (ObjectGroup* group : data_set.groups_of_type(ObjectType::Sphere)) {
+        const auto masses = group->attribute("mass").values<float>();
+        const auto materials = group->attribute("material").values<std::uint32_t>();
+        for (std::size_t i = 0; i < group->size(); ++i) {
+            auto [entry, inserted] = lightest.try_emplace(materials[i], masses[i]);
+            if (!inserted) {
+                entry->second = std::min(entry->second, static_cast<double>(masses[i]));
+            }
+        }
+    }
+    std::set<std::uint32_t> wall_materials;
+    for (ObjectGroup* group : data_set.groups_of_type(ObjectType::Plane)) {
+        for (const std::uint32_t m : group->attribute("material").values<std::uint32_t>()) {
+            wall_materials.insert(m);
+        }
+    }
+    struct Worst {
+        double contact_time = std::numeric_limits<double>::infinity();
+        std::string pair;
+        double mass = 0;
+    } worst;
+    const auto consider = [&](std::uint32_t a, std::uint32_t b, double m_eff, double mass,
+                              bool wall) {
+        const auto pair = combine(dem::material(data_set, a), dem::material(data_set, b));
+        if (!(pair.stiffness > 0)) {
+            return;
+        }
+        const double t_c = scene::contact_time(pair.stiffness, pair.normal_damping, m_eff);
+        if (t_c < worst.contact_time) {
+            worst = {t_c, state.materials[a] + "–" + state.materials[b] + (wall ? " (wall)" : ""),
+                     mass};
+        }
+    };
+    for (auto i = lightest.begin(); i != lightest.end(); ++i) {
+        for (auto j = i; j != lightest.end(); ++j) {
+            const double m_eff = i->second * j->second / (i->second + j->second);
+            consider(i->first, j->first, m_eff, std::min(i->second, j->second), false);
+        }
+        for (const std::uint32_t w : wall_materials) {
+            consider(i->first, w, i->second, i->second, true);
+        }
+    }
+    const double limit = worst.contact_time / scene::kStepsPerContact;
+    if (dt > limit) {
+        scene.warnings.push_back(
+            scene.source + ": " + state.path + " ('" + state.name + "'): dt = " + text(dt) +
+            " s is above t_c/20 = " + text(limit) + " s for " + worst.pair +
+            " contacts (contact time t_c = " + text(worst.contact_time) +
+            " s for the lightest sphere, m = " + text(worst.mass) +
+            " kg); contacts are under-resolved and the run may blow up: use dt <= " + text(limit) +
+            " or softer springs");
+    }
+}
+
+}  // namespace
+
+DataSet read_new_data_set(const JsonNode& entry, SceneDataSet& state) {
+    StepParameters parameters;
+    if (const auto p = entry.find("parameters")) {
+        read_parameters(*p, parameters);
+    }
+    if (const auto domain = entry.find("domain")) {
+        state.domain = read_domain(*domain);
+        parameters.domain_min = state.domain->min;
+        parameters.domain_max = state.domain->max;
+    }
+    DataSet data_set(state.name);
+    make_dem_data_set(data_set, parameters);
+    return data_set;
+}
+
+void override_parameters(const JsonNode& node, DataSet& data_set) {
+    check_parameter_keys(node);
+    auto& parameters = data_set.parameters();
+    if (const auto dt = node.find("dt")) {
+        parameters.set("dt", Value{positive_float(*dt)});
+    }
+    for (const VectorParameter& vector : kVectorParameters) {
+        if (const auto field = node.find(vector.key)) {
+            const Double3 v = field->vec3();
+            parameters.set(vector.key,
+                           Value{Float3{static_cast<float>(v[0]), static_cast<float>(v[1]),
+                                        static_cast<float>(v[2])}});
+        }
+    }
+}
+
+void read_data_set_sections(const JsonNode& entry, DataSet& data_set, SceneDataSet& state,
+                            scene::Scene& scene) {
+    if (const auto materials = entry.find("materials")) {
+        read_materials(*materials, data_set, state);
+    }
+    if (const auto domain = entry.find("domain")) {
+        add_domain_walls(*domain, data_set, state);
+    }
+    if (const auto planes = entry.find("planes")) {
+        read_planes(*planes, data_set, state);
+    }
+    if (const auto groups = entry.find("groups")) {
+        for (const JsonNode& group : groups->elements()) {
+            read_group(group, data_set, state, scene);
+        }
+    }
+    if (const auto labsphere = entry.find("labsphere")) {  // docs/labsphere.md
+        labsphere::read_labsphere_section(*labsphere, data_set,
+                                          [&](const JsonNode& owner, std::string_view key) {
+                                              return material_or_default(owner, key, state);
+                                          });
+    }
+    check_time_step(data_set, state, scene);
+}
+
+}  // namespace viper::dem
