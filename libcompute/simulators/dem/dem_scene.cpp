@@ -471,28 +471,36 @@ const std::vector<std::string> kLatticeKeys = {"min", "max", "spacing", "count",
 
 struct Generator {
     std::string_view type;
-    std::vector<std::string> keys;  // besides kCommonGeneratorKeys
-    bool needs_group_radius;        // its spheres take the group's "radius"
+    std::vector<std::string> keys = {};  // besides kCommonGeneratorKeys
+    bool needs_group_radius = false;     // its spheres take the group's "radius"
     // random_fill draws around the spheres placed before and counts its overlaps itself; the
     // others' are counted afterwards, against everything placed before.
-    bool counts_own_overlaps;
-    std::string_view overlap_advice;  // appended to the overlap warning
-    std::vector<Sphere> (*place)(const GeneratorInput&, scene::GeneratorReport&);
+    bool counts_own_overlaps = false;
+    std::string_view overlap_advice = {};  // appended to the overlap warning
+    std::vector<Sphere> (*place)(const GeneratorInput&, scene::GeneratorReport&) = nullptr;
 };
 
 // The generators, in the order of docs/scene-format.md and of the "valid: ..." message.
 const Generator kGenerators[] = {
-    {"cubic_lattice", kLatticeKeys, true, false, "", place_cubic_lattice},
-    {"hexagonal_close_packing", kLatticeKeys, true, false, "", place_hexagonal_close_packing},
-    {"random_fill",
-     {"min", "max", "count", "max_tries"},
-     true,
-     true,
-     "; the region is crowded, raise max_tries or enlarge it",
-     place_random_fill},
+    {.type = "cubic_lattice",
+     .keys = kLatticeKeys,
+     .needs_group_radius = true,
+     .place = place_cubic_lattice},
+    {.type = "hexagonal_close_packing",
+     .keys = kLatticeKeys,
+     .needs_group_radius = true,
+     .place = place_hexagonal_close_packing},
+    {.type = "random_fill",
+     .keys = {"min", "max", "count", "max_tries"},
+     .needs_group_radius = true,
+     .counts_own_overlaps = true,
+     .overlap_advice = "; the region is crowded, raise max_tries or enlarge it",
+     .place = place_random_fill},
     // A sphere's keys at the top level (velocity and angular_velocity are common keys).
-    {"single", {"position", "radius", "orientation", "material"}, false, false, "", place_single},
-    {"list", {"spheres"}, false, false, "", place_list},
+    {.type = "single",
+     .keys = {"position", "radius", "orientation", "material"},
+     .place = place_single},
+    {.type = "list", .keys = {"spheres"}, .place = place_list},
 };
 
 // The generator `type_node` names; else an error listing the valid types.
