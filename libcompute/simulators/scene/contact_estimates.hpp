@@ -2,7 +2,7 @@
 //
 // For one contact of stiffness k (N/m), damper c (N·s/m) and effective mass
 // m_eff = m_i m_j / (m_i + m_j) (m_eff = m_i against a wall), with the notation of
-// ../shared/docs/PHYSICS.md:
+// docs/physics.md ("Exact solutions"):
 //   ω_0 = √(k / m_eff), β = c / (2 m_eff), ζ = β / ω_0, ω_d = ω_0 √(1 − ζ²)
 //   contact time t_c = π / ω_d, restitution e = exp(−π ζ / √(1 − ζ²))   (unclamped force)
 // and, inversely, ζ = −ln e / √(π² + ln² e), c = 2 ζ √(k m_eff).

@@ -86,6 +86,11 @@ double RadiusRange::sample(Random& random) const {
     return static_cast<double>(static_cast<float>(r));
 }
 
+// Rounding to nearest is monotone: every r <= max rounds to at most float(max).
+double RadiusRange::largest() const {
+    return std::max(max, static_cast<double>(static_cast<float>(max)));
+}
+
 // ---- lattices ----
 
 std::vector<Double3> cubic_lattice(const Region& region, double spacing, double margin,
@@ -242,7 +247,7 @@ FillResult random_fill(const Region& region, std::size_t count, const RadiusRang
     require_room(region, radii.max, "random_fill");
     max_tries = std::max<std::size_t>(max_tries, 1);
 
-    double max_radius = radii.max;
+    double max_radius = radii.largest();  // the grid must hold the rounded radii
     for (const Ball& ball : existing) {
         max_radius = std::max(max_radius, ball.radius);
     }

@@ -65,6 +65,9 @@ struct RadiusRange {
     double min = 0.5;
     double max = 0.5;
     double sample(Random& random) const;
+    // The largest radius sample() returns: max, or the float it rounds to when that is larger
+    // (0.3 becomes 0.300000012).
+    double largest() const;
 };
 
 // Lattice centres in x-fastest, then z, then y order (layers of constant y from the bottom up,

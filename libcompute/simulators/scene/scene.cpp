@@ -13,9 +13,11 @@
 
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_scene.hpp"
+#include "libcompute/simulators/dem/dem_simulator.hpp"
 #include "libcompute/simulators/output/frame_writer.hpp"
 #include "libcompute/simulators/scene/json_reader.hpp"
 #include "libcompute/simulators/sph/sph_scene.hpp"
+#include "libcompute/simulators/sph/sph_simulator.hpp"
 
 namespace viper::scene {
 
@@ -24,8 +26,6 @@ namespace {
 // The simulators of "simulator" and the programs "run.program" may name for each (the
 // simulators' program_named()).
 constexpr std::string_view kSimulators[] = {"dem", "sph"};
-constexpr std::string_view kDemPrograms[] = {"thesis", "fused", "fast"};
-constexpr std::string_view kSphPrograms[] = {"readable", "fast"};
 
 bool is_one_of(std::string_view name, std::span<const std::string_view> names) {
     return std::find(names.begin(), names.end(), name) != names.end();
@@ -141,13 +141,13 @@ void Builder::read_run(const JsonNode& node) {
     }
     if (const auto program = node.find("program")) {
         run.program = program->string();
-        if (scene_.simulator == "sph") {
-            if (!is_one_of(*run.program, kSphPrograms)) {
-                program->fail("unknown SPH program '" + *run.program + "' (" + join(kSphPrograms) +
-                              ")");
-            }
-        } else if (!is_one_of(*run.program, kDemPrograms)) {
-            program->fail("unknown program '" + *run.program + "' (" + join(kDemPrograms) + ")");
+        // The simulators' own tables of programs (their programs()).
+        const bool sph = scene_.simulator == "sph";
+        const auto& programs =
+            sph ? sph::SphSimulator::named_programs() : dem::DemSimulator::named_programs();
+        if (!find_program(programs, *run.program)) {
+            program->fail(std::string(sph ? "unknown SPH program '" : "unknown program '") +
+                          *run.program + "' (" + program_names(programs) + ")");
         }
     }
     if (const auto output = node.find("output")) {

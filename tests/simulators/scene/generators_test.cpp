@@ -242,6 +242,19 @@ TEST(RandomFill, PlacesEverySphereInsideWithoutOverlap) {
     }
 }
 
+// Radii are stored as float: 0.3 becomes 0.300000012, above the range's 0.3. The fill's overlap
+// grid is sized for the rounded radius (it refused such a group before).
+TEST(RandomFill, TakesRadiiThatRoundUpToFloat) {
+    ASSERT_GT(double(0.3f), 0.3);
+    const Region region{{0, 0, 0}, {4, 6, 4}};
+    const FillResult fill = random_fill(region, 60, {0.3, 0.3}, 100, 5);
+    ASSERT_EQ(fill.balls.size(), 60u);
+    EXPECT_EQ(fill.placed_with_overlap, 0u);
+    EXPECT_LE(brute_force_max_overlap(fill.balls), 0.0);
+    for (const Ball& ball : fill.balls)
+        EXPECT_EQ(ball.radius, double(0.3f));
+}
+
 TEST(RandomFill, IsDeterministicForASeed) {
     const Region region{{-5, 0, 3}, {5, 10, 13}};
     const FillResult a = random_fill(region, 500, {0.3, 0.5}, 50, 99);
