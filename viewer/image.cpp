@@ -27,7 +27,7 @@ void save_png(const std::string& path, const Image& image) {
 }
 
 Hsv rgb_to_hsv(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) {
-    const float r = r8 / 255.f, g = g8 / 255.f, b = b8 / 255.f;
+    const float r = float(r8) / 255.f, g = float(g8) / 255.f, b = float(b8) / 255.f;
     const float high = std::max({r, g, b}), low = std::min({r, g, b});
     const float range = high - low;
     Hsv hsv;

@@ -63,7 +63,9 @@ std::size_t upload_in_place(Buffer& buffer, const Attribute& attribute, GLuint l
                                                          : GL_FLOAT;
     glVertexAttribPointer(location, GLint(component_count(attribute.type())), gl_type, GL_FALSE,
                           GLsizei(attribute.stride()),
-                          reinterpret_cast<const void*>(attribute.byte_offset()));
+                          // GL takes the offset into the bound buffer as a pointer.
+                          reinterpret_cast<const void*>(  // NOLINT(performance-no-int-to-ptr)
+                              attribute.byte_offset()));
     glEnableVertexAttribArray(location);
     return bytes;
 }

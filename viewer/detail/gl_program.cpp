@@ -25,7 +25,8 @@ std::string info_log(GLuint object, bool program) {
 
 }  // namespace
 
-Program::Program(std::string name, const std::vector<ShaderStage>& stages, std::string defines)
+Program::Program(std::string name, const std::vector<ShaderStage>& stages,
+                 const std::string& defines)
     : name_(std::move(name)) {
     std::vector<GLuint> shaders;
     const auto cleanup = [&] {

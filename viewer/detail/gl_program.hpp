@@ -20,7 +20,8 @@ struct ShaderStage {
 
 class Program {
   public:
-    Program(std::string name, const std::vector<ShaderStage>& stages, std::string defines = {});
+    Program(std::string name, const std::vector<ShaderStage>& stages,
+            const std::string& defines = {});
     ~Program();
     Program(const Program&) = delete;
     Program& operator=(const Program&) = delete;

@@ -19,7 +19,7 @@ constexpr int kAtlasWidth = 16 * kCellWidth, kAtlasHeight = 6 * kCellHeight;
 
 TextOverlay::TextOverlay() {
     glGenVertexArrays(1, &vao_);
-    std::vector<std::uint8_t> texels(kAtlasWidth * kAtlasHeight, 0);
+    std::vector<std::uint8_t> texels(std::size_t{kAtlasWidth} * kAtlasHeight, 0);
     for (int c = 32; c < 128; ++c) {
         const auto rows = glyph(static_cast<char>(c));
         const int cx = (c - 32) % 16 * kCellWidth, cy = (c - 32) / 16 * kCellHeight;
@@ -55,9 +55,13 @@ void TextOverlay::draw(const std::vector<std::string>& lines, GLuint framebuffer
     for (const auto& line : lines) {
         float x = 4.f;
         for (char raw : line) {
-            const int c = (raw < 32 || raw > 126) ? '?' : raw;
+            const int code = static_cast<unsigned char>(raw);
+            const int c = (code < 32 || code > 126) ? '?' : code;
             const float u0 = float((c - 32) % 16 * kCellWidth) / atlas_w;
-            const float v0 = float((c - 32) / 16 * kCellHeight) / atlas_h;
+            // The glyph's row in the atlas: integer division intended.
+            const float v0 =
+                float((c - 32) / 16 * kCellHeight) /  // NOLINT(bugprone-integer-division)
+                atlas_h;
             const float u1 = u0 + kCellWidth / atlas_w, v1 = v0 + kCellHeight / atlas_h;
             const float x1 = x + kCellWidth * scale, y1 = y + kCellHeight * scale;
             const float quad[6][4] = {{x, y, u0, v0},  {x1, y, u1, v0},  {x, y1, u0, v1},
