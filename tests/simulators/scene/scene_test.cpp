@@ -15,6 +15,7 @@
 #include "libcompute/simulators/dem/dem_data.hpp"
 #include "libcompute/simulators/scene/generators.hpp"
 #include "libcompute/simulators/scene/json_reader.hpp"
+#include "simulators/scene/scene_errors.hpp"
 
 namespace viper::scene {
 namespace {
@@ -46,14 +47,7 @@ std::string scene_with_groups(const std::string& groups) {
     return text;
 }
 
-std::string error_of(const std::string& json) {
-    try {
-        parse_scene(json, "scene.json");
-    } catch (const Error& error) {
-        return error.what();
-    }
-    return "(no error)";
-}
+using test_support::error_of;
 
 void expect_no_overlap(const ObjectGroup& spheres, double tolerance = 1e-9) {
     std::vector<Ball> balls;

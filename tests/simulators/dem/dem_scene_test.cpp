@@ -11,6 +11,7 @@
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/scene/json_reader.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
+#include "simulators/scene/scene_errors.hpp"
 
 namespace viper::scene {
 namespace {
@@ -28,14 +29,7 @@ std::string box_with_group(const std::string& group) {
     return text;
 }
 
-std::string error_of(const std::string& json) {
-    try {
-        parse_scene(json, "scene.json");
-    } catch (const Error& error) {
-        return error.what();
-    }
-    return "(no error)";
-}
+using test_support::error_of;
 
 std::string bad_generator_key(const std::string& type) {
     return error_of(box_with_group(R"({ "radius": 0.5, "generator": { "type": ")" + type +
