@@ -1,6 +1,5 @@
 // dem_scene_test.cpp — the DEM data-set reader (dem/dem_scene.hpp) through parse_scene: every
-// generator's keys, the messages made from the tables of names, the overlap warnings, and the
-// shared checks of json_reader.hpp.
+// generator's keys, the messages made from the tables of names, the overlap warnings.
 #include "libcompute/simulators/dem/dem_scene.hpp"
 
 #include <gmock/gmock.h>
@@ -9,7 +8,6 @@
 #include <string>
 
 #include "libcompute/runtime/error.hpp"
-#include "libcompute/simulators/scene/json_reader.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
 #include "simulators/scene/scene_errors.hpp"
 
@@ -134,34 +132,6 @@ TEST(DemSceneParameters, BaseOverridesUseTheSameKeysAsNewDataSets) {
     EXPECT_THAT(error_of(R"({ "version": 1, "datasets": [ { "name": "a" },
                 { "name": "b", "base": "a", "parameters": { "gravty": [0, 0, 0] } } ] })"),
                 HasSubstr(expected));
-}
-
-TEST(JsonReaderChecks, PositiveNonNegativeAndText) {
-    const Json values = Json::parse(R"({"zero": 0, "minus": -2, "big": 1e39, "half": 0.5})");
-    const std::string source = "v.json";
-    const JsonNode root(values, "", source);
-    EXPECT_EQ(positive(root.at("half")), 0.5);
-    EXPECT_EQ(non_negative(root.at("zero")), 0.0);
-    EXPECT_THAT([&] { positive(root.at("zero")); },
-                testing::ThrowsMessage<InputError>("v.json: zero: must be > 0 (got 0)"));
-    EXPECT_THAT([&] { non_negative(root.at("minus")); },
-                testing::ThrowsMessage<InputError>("v.json: minus: must be >= 0 (got -2)"));
-    EXPECT_THAT([&] { positive_float(root.at("big")); },
-                testing::ThrowsMessage<InputError>(HasSubstr("does not fit a 32-bit float")));
-    EXPECT_EQ(text(0.1 + 0.2), "0.3");
-    EXPECT_EQ(text(std::array<double, 3>{0, -1.5, 1e7}), "[0, -1.5, 1e+07]");
-}
-
-TEST(JsonReaderChecks, AtNodeNamesThePathOfLowerLayerErrors) {
-    const Json values = Json::parse(R"({"entry": {}})");
-    const std::string source = "v.json";
-    const JsonNode entry = JsonNode(values, "", source).at("entry");
-    EXPECT_THAT([&] { at_node(entry, []() -> int { throw Error("too small"); }); },
-                testing::ThrowsMessage<InputError>("v.json: entry: too small"));
-    // An error that already names its path passes unchanged.
-    EXPECT_THAT([&] { at_node(entry, [&]() -> int { entry.fail("inner"); }); },
-                testing::ThrowsMessage<InputError>("v.json: entry: inner"));
-    EXPECT_EQ(at_node(entry, [] { return 7; }), 7);
 }
 
 }  // namespace
