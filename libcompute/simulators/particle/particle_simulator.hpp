@@ -104,7 +104,6 @@ class ParticleSimulator : public Simulator {
     Broadphase& search() { return *broadphase_; }
     RebuildSchedule& rebuild() { return rebuild_; }
     VelocityVerlet& integrator() { return integrator_; }
-    const std::string& label() const { return label_; }
 
   private:
     void finish_device_work() final;
