@@ -280,7 +280,8 @@ TEST(VelocityVerletReference, GivesTheBitsOfTheFastSphOpeningStep) {
     const BufferId position_low = upload(buffers, "position_low", p.position_low);
     const BufferId velocity = upload(buffers, "velocity", p.velocity);
     const BufferId force = upload(buffers, "force", p.force);
-    const BufferId state = buffers.create("state", state_arrays * pitch * sizeof(float));
+    const BufferId state =
+        buffers.create("state", std::size_t{state_arrays} * pitch * sizeof(float));
     const BufferId ids = buffers.create("ids", pitch * sizeof(std::uint32_t));
     for (const char* width : {"8", "16"}) {
         BuildOptions options;

@@ -552,7 +552,7 @@ std::pair<std::size_t, double> count_overlaps(const std::vector<Ball>& existing,
 // The sphere group a group entry fills: made when new, refused when another kind's.
 std::string sphere_group(const JsonNode& node, DataSet& data_set) {
     const JsonNode name_node = node.find("name").value_or(node);
-    const std::string group = node.string("name", kSpheres);
+    std::string group = node.string("name", kSpheres);
     if (data_set.has_group(group)) {
         if (data_set.group(group).type() != ObjectType::Sphere) {
             name_node.fail("group '" + group + "' holds " +

@@ -29,7 +29,7 @@ struct Program {
 std::string describe(const Program& program) {
     std::string text = program.path;
     for (const auto& [name, value] : program.defines)
-        text += " -D" + name + "=" + value;
+        text.append(" -D").append(name).append("=").append(value);
     return text;
 }
 
