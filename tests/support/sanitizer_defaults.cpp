@@ -16,6 +16,16 @@ const char* __lsan_default_suppressions() {
            "leak:libhwloc\n";
 }
 
+// LeakSanitizer's check at exit crashed ("Tracer caught signal 11") in the SPH and sink tests on
+// AMD EPYC (PoCL's pthread-haswell device, GCC 12's runtime): it followed a stale dynamic-TLS
+// range ("DTLS 7 at 0x986-0x800001a88") that a library loaded at run time left behind. Not
+// intercepting __tls_get_addr leaves dynamic TLS unscanned. Only libraries loaded at run time
+// (the ICD's PoCL, its LLVM and compiled kernels) have dynamic TLS; viper's code is linked into
+// the executable, whose static TLS is still scanned, so viper's leaks are still found.
+const char* __asan_default_options() {
+    return "intercept_tls_get_addr=0";
+}
+
 const char* __ubsan_default_options() {
     return "print_stacktrace=1:halt_on_error=1";
 }
