@@ -26,6 +26,12 @@ endfunction()
 
 viper_add_test_folder(runtime_opencl_tests runtime/opencl)
 viper_add_test_folder(runtime_data_tests runtime/data)
+if(VIPER_SANITIZE)
+  # The typed tests over every element type are the slowest file to compile: 130 s at -O1 with
+  # the sanitizers, 60 s at -O0, which is plenty for host-only tests of this size.
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/runtime/data/attribute_test.cpp
+                              PROPERTIES COMPILE_OPTIONS -O0)
+endif()
 viper_add_test_folder(runtime_simulator_tests runtime/simulator)
 viper_add_test_folder(integrators_tests integrators)
 viper_add_test_folder(broadphase_tests broadphase)
