@@ -7,8 +7,9 @@
  * libcompute/runtime/opencl/shared_types.hpp, and tests/runtime/opencl/shared_types_test.cpp
  * checks them against what the device compiler reports.
  *
- * Rules (docs/building.md, kernel portability): OpenCL C 1.2, float32 only, no bool or size_t members, order
- * members from largest alignment to smallest and pad explicitly so no implicit padding exists.
+ * Rules (docs/building.md, kernel portability): OpenCL C 1.2, float32 only, no bool or size_t
+ * members, order members from largest alignment to smallest and pad explicitly so no implicit
+ * padding exists.
  */
 #ifndef VIPER_KERNELS_COMMON_VIPER_SHARED_H
 #define VIPER_KERNELS_COMMON_VIPER_SHARED_H

@@ -108,7 +108,8 @@ void view(const ViewOptions& options) {
         throw;
     }
     simulator.stop();
-    std::printf("view: %llu steps simulated%s%s\n", static_cast<unsigned long long>(simulator.steps()),
+    std::printf("view: %llu steps simulated%s%s\n",
+                static_cast<unsigned long long>(simulator.steps()),
                 options.screenshot.empty() ? "" : ", screenshot ", options.screenshot.c_str());
 }
 

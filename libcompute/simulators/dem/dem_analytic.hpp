@@ -16,9 +16,9 @@
 // whose root with ξ > 0, i.e. ω_d t in (0, π), is
 //     t_f = [π − atan2(2βω_d, ω_0² − 2β²)]/ω_d
 // (docs/physics.md; atan2 rather than atan(2βω_d/(ω_0² − 2β²)) keeps the branch for ζ > 1/√2,
-// where the denominator is negative). Afterwards ξ̇ stays ξ̇(t_f) < 0 and k ξ + c ξ̇ only decreases, so the
-// bodies separate force-free with e = −ξ̇(t_f)/v_0 (Schwager & Pöschel, Phys. Rev. E 78, 051304,
-// 2008). The overlap at t_f is ξ(t_f) = −(c/k) ξ̇(t_f) > 0.
+// where the denominator is negative). Afterwards ξ̇ stays ξ̇(t_f) < 0 and k ξ + c ξ̇ only decreases,
+// so the bodies separate force-free with e = −ξ̇(t_f)/v_0 (Schwager & Pöschel, Phys. Rev. E 78,
+// 051304, 2008). The overlap at t_f is ξ(t_f) = −(c/k) ξ̇(t_f) > 0.
 //
 // Sliding → rolling of a solid sphere (I = 2/5 m R²) on a floor under gravity g, friction μ,
 // tangential damper c_t (docs/dem.md Haff–Werner law), F_n = m g. Let s = v − ωR be the slip of
