@@ -118,7 +118,7 @@ DemSimulator::DemSimulator(ComputeContext& context, DataSets data_sets, DemOptio
     sequence.register_step(kGravity, [this] { gravity(); });
     sequence.register_step(kAdvanceVelocities, [this] {
         advance_velocities();
-        advance_clock(static_cast<double>(params().dt));
+        advance_clock(static_cast<double>(dt()));
     });
     sequence.register_step(kCopyToHost, [this] { copy_to_host(); });
     sequence.register_step(kCheck, [this] { check_for_failures(); });
@@ -300,13 +300,13 @@ void DemSimulator::evaluate_forces() {
 
 void DemSimulator::advance_positions_and_rotations() {
     stop_fast_step();
-    const float dt = params().dt;
+    const float dt = this->dt();
     integrator().advance_positions(bound_->translation, bound_->spheres, dt);
     integrator().advance_rotations(bound_->rotation, bound_->spheres, dt);
 }
 
 void DemSimulator::update_neighbour_lists() {
-    ParticleSimulator::update_neighbour_lists(bound_->particles, bound_->settings, params().dt);
+    ParticleSimulator::update_neighbour_lists(bound_->particles, bound_->settings, dt());
 }
 
 void DemSimulator::reset_forces_and_torques() {
@@ -315,6 +315,10 @@ void DemSimulator::reset_forces_and_torques() {
     const cl_float4 zero{};
     buffers.fill(bound_->translation.force, &zero, sizeof(zero), 0, bytes);
     buffers.fill(bound_->rotation.torque, &zero, sizeof(zero), 0, bytes);
+}
+
+float DemSimulator::dt() const {
+    return data_sets().active().parameters().as<float>("dt");
 }
 
 // The kernels' step parameters (kernels/common/viper_shared.h) from the active data set.
@@ -403,7 +407,7 @@ void DemSimulator::gravity() {
 }
 
 void DemSimulator::advance_velocities() {
-    const float dt = params().dt;
+    const float dt = this->dt();
     integrator().advance_velocities(bound_->translation, bound_->spheres, dt);
     integrator().advance_angular_velocities(bound_->rotation, bound_->spheres, dt);
 }

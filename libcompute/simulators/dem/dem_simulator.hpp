@@ -104,6 +104,7 @@ class DemSimulator final : public ParticleSimulator {
     void labsphere_forces();  // the three LabSphere steps, for the force evaluation before a step
     labsphere::SphereBuffers labsphere_buffers() const;
     vp_dem_params params() const;
+    float dt() const;  // the active data set's step, without building all of params()
     [[noreturn]] void report_failure(std::uint32_t sphere, std::uint32_t failure);
     DemFastBinding fast_binding() const;
     void fast_step();
