@@ -11,7 +11,6 @@
 #include <cstring>
 #include <limits>
 #include <new>
-#include <ranges>
 #include <type_traits>
 #include <utility>
 
@@ -273,6 +272,23 @@ struct Layout {
     std::byte* element(std::size_t index) const { return data + index * stride + offset; }
 };
 
+// The indices [first, last). Hand-written rather than std::views::iota, which clang 14 (the fuzz
+// build, clang-tidy) cannot compile with libstdc++ 12.
+struct IndexRange {
+    struct iterator {
+        std::size_t index;
+        std::size_t operator*() const { return index; }
+        iterator& operator++() {
+            ++index;
+            return *this;
+        }
+        friend bool operator==(iterator, iterator) = default;
+    };
+    std::size_t first, last;
+    iterator begin() const { return {first}; }
+    iterator end() const { return {last}; }
+};
+
 template <class Indices>
 void apply_op(const std::string& name, const Layout& layout, Op op, const Value& modifier,
               const Indices& indices) {
@@ -484,7 +500,7 @@ void Attribute::apply(Op op, const Value& modifier, std::size_t first, std::size
                                          std::to_string(size()) + ")");
     }
     const Layout layout{storage_->bytes.data(), stride_, byte_offset_, type_};
-    apply_op(name_, layout, op, modifier, std::views::iota(first, first + count));
+    apply_op(name_, layout, op, modifier, IndexRange{first, first + count});
     storage_->dirty.merge(first, count);
 }
 
