@@ -8,6 +8,7 @@ option(VIPER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(VIPER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VIPER_BUILD_BENCHMARKS "Build the Google Benchmark suites (bench/)" ON)
 option(VIPER_BUILD_VIEWER "Build the OpenGL viewer (viewer/, `viper view`)" ON)
+option(VIPER_BUILD_FUZZERS "Build the libFuzzer targets (fuzz/, clang only: the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -43,6 +44,10 @@ endif()
 if(VIPER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(VIPER_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 
 # ---- install + package config so other projects can find_package(viper) --------------------------

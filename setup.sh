@@ -4,7 +4,9 @@
 #   ./setup.sh run [viper arguments]   install packages, build `viper` alone (release: no tests,
 #                                      no benchmarks), run it (default: `run`, the embedded scene)
 #   ./setup.sh test                    install packages, build with -Werror (ci preset) and
-#                                      with ASan+UBSan (asan preset), run every test in both
+#                                      with ASan+UBSan (asan preset), run every test in both,
+#                                      then fuzz each reader of outside input for a minute
+#                                      (fuzz preset: clang + libFuzzer, fails on a finding)
 #   ./setup.sh deps                    only install the Debian packages (as root)
 #   ./setup.sh build [preset]          only configure and build (default preset: release)
 #
@@ -19,6 +21,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libglfw3-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
   libglew-dev libstb-dev libgl-dev libgl1-mesa-dri xvfb xauth
+  clang libclang-rt-14-dev
 )
 
 install_deps() {
@@ -77,6 +80,8 @@ case "$command" in
     ctest --preset ci
     build asan
     ctest --preset asan
+    build fuzz
+    ctest --preset fuzz --verbose  # each fuzzer prints its libFuzzer statistics
     ;;
   *)
     echo "usage: $0 run [viper args] | test | deps | build [preset]" >&2
