@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 using viper::output::CheckpointMeta;
 
 // Larger seeds slow every execution down (libFuzzer's -max_len follows the largest seed).
-constexpr std::size_t kMaxSeedBytes = 16 * 1024;
+constexpr std::size_t kMaxSeedBytes = std::size_t{16} * 1024;
 
 std::string read_text(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
