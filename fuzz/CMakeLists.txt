@@ -5,8 +5,8 @@
 #   viper_fuzz_readers  the readers and the data model they fill, instrumented (coverage for
 #                       libFuzzer, ASan, UBSan) at -O1;
 #   viper_fuzz_support  what the readers ask only for names (the simulators' programs, the broad
-#                       phase methods, the frame formats) and so link against: plain -O0, which
-#                       keeps this build small.
+#                       phase methods) and so link against: plain -O0, which keeps this build
+#                       small.
 # A new reader whose sources live elsewhere adds them to viper_fuzz_readers, then one
 # viper_add_fuzzer() line (below).
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -27,7 +27,8 @@ add_library(viper_fuzz_readers STATIC
   ${sim}/dem/dem_scene.cpp ${sim}/dem/dem_data.cpp ${sim}/dem/dem_analytic.cpp
   ${sim}/sph/sph_scene.cpp ${sim}/sph/sph_scenes.cpp ${sim}/sph/sph_data.cpp
   ${sim}/labsphere/labsphere_scene.cpp ${sim}/labsphere/labsphere_data.cpp
-  ${sim}/output/checkpoint.cpp ${sim}/output/atomic_file.cpp)
+  ${sim}/output/checkpoint.cpp ${sim}/output/atomic_file.cpp
+  ${sim}/output/frame_writer.cpp ${sim}/output/vtk.cpp ${sim}/output/text_formats.cpp)
 target_compile_options(viper_fuzz_readers PUBLIC ${sanitizers}
                        PRIVATE -fsanitize=fuzzer-no-link -O1)
 
@@ -44,8 +45,7 @@ add_library(viper_fuzz_support STATIC
   ${sim}/particle/particle_simulator.cpp
   ${sim}/dem/dem_simulator.cpp ${sim}/dem/dem_fast_step.cpp
   ${sim}/sph/sph_simulator.cpp ${sim}/sph/sph_fast_step.cpp
-  ${sim}/labsphere/labsphere.cpp
-  ${sim}/output/frame_writer.cpp ${sim}/output/vtk.cpp ${sim}/output/text_formats.cpp)
+  ${sim}/labsphere/labsphere.cpp)
 target_compile_options(viper_fuzz_support PRIVATE -O0 -g0)
 target_compile_definitions(viper_fuzz_support PRIVATE CL_HPP_TARGET_OPENCL_VERSION=120
                            CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
@@ -65,14 +65,18 @@ add_custom_target(fuzzers)
 set(VIPER_FUZZ_SECONDS 60 CACHE STRING
     "Seconds each fuzzer runs in its test (libFuzzer -max_total_time)")
 
-# viper_add_fuzzer(<name> <harness.cpp> <corpus_dir> [DICT <file>] [SEEDS <fixture>])
+# viper_add_fuzzer(<name> <harness.cpp> <corpus_dir> [DICT <file>] [SEEDS <fixture>]
+#                  [SECONDS <n>])
 #
 # Builds bin/fuzz_<name> (libFuzzer's main, ASan, UBSan) and adds the test fuzz.<name>: a run of
-# VIPER_FUZZ_SECONDS on seed 1 from the seeds in <corpus_dir>, failing on any finding
-# (run_fuzzer.cmake). New inputs go to build/fuzz/corpus/<name>, findings to
+# SECONDS (default VIPER_FUZZ_SECONDS) on seed 1 from the seeds in <corpus_dir>, failing on any
+# finding (run_fuzzer.cmake). New inputs go to build/fuzz/corpus/<name>, findings to
 # build/fuzz/findings/. SEEDS names a test fixture that writes <corpus_dir> first.
 function(viper_add_fuzzer name harness corpus_dir)
-  cmake_parse_arguments(ARG "" "DICT;SEEDS" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "DICT;SEEDS;SECONDS" "" ${ARGN})
+  if(NOT ARG_SECONDS)
+    set(ARG_SECONDS ${VIPER_FUZZ_SECONDS})
+  endif()
   set(target fuzz_${name})
   add_executable(${target} ${harness})
   target_link_libraries(${target} PRIVATE viper_fuzz_readers)
@@ -80,7 +84,7 @@ function(viper_add_fuzzer name harness corpus_dir)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer ${sanitizers})
   viper_set_warnings(${target})
   add_dependencies(fuzzers ${target})
-  set(options -seed=1 -max_total_time=${VIPER_FUZZ_SECONDS} -timeout=10 -print_final_stats=1)
+  set(options -seed=1 -max_total_time=${ARG_SECONDS} -timeout=10 -print_final_stats=1)
   if(ARG_DICT)
     list(APPEND options -dict=${ARG_DICT})
   endif()
@@ -111,3 +115,7 @@ set_tests_properties(fuzz.checkpoint_seeds PROPERTIES FIXTURES_SETUP checkpoint_
 viper_add_fuzzer(checkpoint checkpoint_fuzzer.cpp ${checkpoint_seeds}
                  DICT ${CMAKE_CURRENT_SOURCE_DIR}/dictionaries/checkpoint.dict
                  SEEDS checkpoint_seeds)
+
+# A small text parser: a short run is enough to cover it.
+viper_add_fuzzer(pvd pvd_fuzzer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/corpus/pvd
+                 DICT ${CMAKE_CURRENT_SOURCE_DIR}/dictionaries/pvd.dict SECONDS 20)
