@@ -8,33 +8,57 @@ include(GoogleTest)
 # options are compiled into the tests, see support/sanitizer_defaults.cpp.)
 set(VIPER_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache")
 
+# How a GoogleTest executable is compiled and registered; every test executable goes through
+# here (this folder, golden/, viewer/).
+#  - Test code is harness code: it compiles at -O1 in optimised builds (1.7x faster to compile
+#    than -O3) and at -O0 under the sanitizers (2.3x faster than -O1, and the sanitizers see
+#    more), while the library it tests keeps the build type's flags. A folder whose tests run
+#    heavy host-side references passes HEAVY_HOST_CODE and keeps -O1 under the sanitizers.
+#  - With VIPER_TEST_EACH_CASE (default) ctest runs every test case in its own process, so a
+#    failure is named by ctest. The asan preset turns it off: one process per executable saves
+#    the sanitizer start-up and the kernel builds of ~900 processes (gtest still names failures).
+option(VIPER_TEST_EACH_CASE "Register every GoogleTest case with ctest (else one test per executable)" ON)
+function(viper_register_gtest target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "HEAVY_HOST_CODE" "TIMEOUT" "")
+  if(VIPER_SANITIZE AND NOT arg_HEAVY_HOST_CODE)
+    target_compile_options(${target} PRIVATE -O0)
+  elseif(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+    target_compile_options(${target} PRIVATE -O1)
+  endif()
+  if(VIPER_TEST_EACH_CASE)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT ${arg_TIMEOUT})
+  else()
+    add_test(NAME ${target} COMMAND ${target})
+    set_tests_properties(${target} PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 1800)
+  endif()
+endfunction()
+
 function(viper_add_test_folder name folder)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "HEAVY_HOST_CODE" "" "")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT sources)
     return()
   endif()
   add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/sanitizer_defaults.cpp)
   target_link_libraries(${name} PRIVATE viper::simulators GTest::gtest GTest::gmock GTest::gtest_main
-                        ${ARGN})
+                        ${arg_UNPARSED_ARGUMENTS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Reference data (experimental points, digitised curves): tests/data/.
   target_compile_definitions(${name} PRIVATE VIPER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   viper_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 300)
+  if(arg_HEAVY_HOST_CODE)
+    viper_register_gtest(${name} TIMEOUT 300 HEAVY_HOST_CODE)
+  else()
+    viper_register_gtest(${name} TIMEOUT 300)
+  endif()
 endfunction()
 
 viper_add_test_folder(runtime_opencl_tests runtime/opencl)
 viper_add_test_folder(runtime_data_tests runtime/data)
-if(VIPER_SANITIZE)
-  # The typed tests over every element type are the slowest file to compile: 130 s at -O1 with
-  # the sanitizers, 60 s at -O0, which is plenty for host-only tests of this size.
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/runtime/data/attribute_test.cpp
-                              PROPERTIES COMPILE_OPTIONS -O0)
-endif()
 viper_add_test_folder(runtime_simulator_tests runtime/simulator)
 viper_add_test_folder(integrators_tests integrators)
-viper_add_test_folder(broadphase_tests broadphase)
+viper_add_test_folder(broadphase_tests broadphase HEAVY_HOST_CODE)
 viper_add_test_folder(simulators_dem_tests simulators/dem)
 viper_add_test_folder(simulators_scene_tests simulators/scene)
 viper_add_test_folder(simulators_output_tests simulators/output)

@@ -8,8 +8,7 @@ target_link_libraries(golden_tests PRIVATE viper::simulators GTest::gtest GTest:
 target_include_directories(golden_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(golden_tests PRIVATE VIPER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 viper_set_warnings(golden_tests)
-gtest_discover_tests(golden_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 300)
+viper_register_gtest(golden_tests TIMEOUT 300)
 
 add_executable(make_golden tools/make_golden.cpp golden_cases.cpp sph_golden_cases.cpp
                ${scenarios})

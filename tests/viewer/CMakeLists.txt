@@ -8,8 +8,7 @@ target_include_directories(viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 viper_set_warnings(viewer_tests)
 set_target_properties(viewer_tests PROPERTIES CROSSCOMPILING_EMULATOR
                       ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh)
-gtest_discover_tests(viewer_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 120)
+viper_register_gtest(viewer_tests TIMEOUT 120)
 
 # `viper view` headless, as a user runs it: a few frames of a small scene, the last one as PNG.
 add_test(NAME viewer.cli_headless_screenshot
