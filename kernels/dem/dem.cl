@@ -53,12 +53,16 @@ inline void gather_sphere_contacts(const sphere_state* s, uint i, __global const
         const float3 d = compensated_difference(s->hi, s->lo, position[j], position_low[j]).xyz;
         const float distance = length(d);
         const float overlap = s->r + radius[j] - distance;
-        if (!(overlap > 0.0f) || distance == 0.0f)
+        if (!(overlap > 0.0f))
             continue; /* NaN-safe: no contact */
-        const float3 n = d / distance;
-        add_contact(n, overlap, s->v - velocity[j].xyz,
-                    s->r * s->w + radius[j] * angular_velocity[j].xyz, s->r,
-                    s->pair_row[material[j]], f, t);
+        /* Coincident centres have no normal, hence no force, but their full overlap is
+         * measured: the guard stops the run instead of letting them fall as one. */
+        if (distance != 0.0f) {
+            const float3 n = d / distance;
+            add_contact(n, overlap, s->v - velocity[j].xyz,
+                        s->r * s->w + radius[j] * angular_velocity[j].xyz, s->r,
+                        s->pair_row[material[j]], f, t);
+        }
         *worst = fmax(*worst, overlap / fmin(s->r, radius[j]));
     }
 }
@@ -178,9 +182,12 @@ __kernel void dem_forces(__global const float4* position, __global const float4*
 /* Guards (docs/dem.md): the lowest id of a sphere with a non-finite position or velocity or an
  * overlap above max_overlap_ratio goes to status[0] (atomic_min; 0xFFFFFFFF = none), with
  * status[1] |= 1 (non-finite) or 2 (overlap); status[2] counts centres outside the domain.
- * Only failing spheres touch the atomics. Reads: position(+low), velocity, max_overlap. */
+ * Only failing spheres touch the atomics. Spheres a sink captured (captured[i] != 0, read only
+ * when has_captured) rest on the sink's centre on purpose: their overlap is not a failure.
+ * Reads: position(+low), velocity, max_overlap, captured. */
 __kernel void dem_check(__global const float4* position, __global const float4* position_low,
                         __global const float4* velocity, __global const float* max_overlap,
+                        __global const uint* captured, const uint has_captured,
                         __global uint* status, const float4 domain_min, const float4 domain_max,
                         const float max_overlap_ratio, const uint count) {
     const uint i = get_global_id(0);
@@ -189,7 +196,9 @@ __kernel void dem_check(__global const float4* position, __global const float4* 
     const float4 x = position[i] + position_low[i];
     const float4 v = velocity[i];
     const int finite = all(isfinite(x.xyz)) && all(isfinite(v.xyz));
-    if (!finite || max_overlap[i] > max_overlap_ratio) {
+    const int overlapping =
+        max_overlap[i] > max_overlap_ratio && !(has_captured && captured[i] != 0u);
+    if (!finite || overlapping) {
         atomic_min(&status[0], i);
         atomic_or(&status[1], finite ? 2u : 1u);
     }

@@ -346,9 +346,16 @@ static inline void sphere_contacts(const lanes_state* s, const lanes_place* plac
         return;
     const vfloat distance = VSQRT(squared);
     const vfloat overlap = reach - distance;
-    const vint active = listed & (overlap > 0.0f) & (distance != 0.0f);
+    const vint touching = listed & (overlap > 0.0f);
+    /* max_overlap (see worst_floor in dem_fast_step) of every touching lane, coincident
+     * centres included: they have no normal and get no force, but the guard must see their
+     * full overlap (dem.cl's gather_sphere_contacts does the same). */
+    const vfloat smaller = VFMIN(s->r, rj);
+    if (worst_floor < 0.0f || any_lane(touching & (overlap > worst_floor * smaller)))
+        *worst = touching ? VFMAX(*worst, overlap / smaller) : *worst;
+    const vint active = touching & (distance != 0.0f);
     if (!any_lane(active))
-        return; /* no lane touches this neighbour */
+        return; /* no lane has a contact force with this neighbour */
     vfloat kn, cn, ct, mu;
     if (one_material) {
         const float4 p = pairs[0];
@@ -376,10 +383,6 @@ static inline void sphere_contacts(const lanes_state* s, const lanes_place* plac
                                    mu,
                                    active};
     add_contacts(&contact, &s->r, fx, fy, fz, tx, ty, tz);
-    /* max_overlap; see worst_floor in dem_fast_step */
-    const vfloat smaller = VFMIN(s->r, rj);
-    if (worst_floor < 0.0f || any_lane(active & (overlap > worst_floor * smaller)))
-        *worst = active ? VFMAX(*worst, overlap / smaller) : *worst;
 }
 #undef NEIGHBOUR
 

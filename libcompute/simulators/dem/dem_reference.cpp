@@ -339,8 +339,11 @@ ContactForce<Real> sphere_contact(const ReferenceSystem<Real>& s, std::size_t i,
     const Real distance = d.norm();
     const Real overlap = (s.radius[i] + s.radius[j]) - distance;
     if (!(overlap > 0) || !(distance > 0)) {
+        // No contact, or coincident centres: no normal, no force, but the full overlap is
+        // reported, so that the guard stops the run as the kernels do.
         ContactForce<Real> none;
-        none.overlap = distance > 0 ? overlap : Real(0);
+        none.overlap = overlap;
+        none.coincident = distance == 0;
         return none;
     }
     const Vec3<Real> n = d / distance;

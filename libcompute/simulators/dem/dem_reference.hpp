@@ -114,7 +114,9 @@ struct ContactForce {
     typename ReferenceSystem<Real>::Vec3 force = ReferenceSystem<Real>::Vec3::Zero();   // on i
     typename ReferenceSystem<Real>::Vec3 torque = ReferenceSystem<Real>::Vec3::Zero();  // on i
     Real overlap = 0;  // ξ; the contact exists when > 0 (force and torque are 0 otherwise)
-    bool touching() const { return overlap > 0; }
+    // Centres at one point: ξ is measured (the guard sees it) but there is no normal, no force.
+    bool coincident = false;
+    bool touching() const { return overlap > 0 && !coincident; }
 };
 // The contact law for one contact, force and torque on i: `n` the unit normal from j to i,
 // `overlap` ξ > 0, `v_rel` = v_i − v_j, `spin` = R_i ω_i + R_j ω_j (lever arms are the radii,
@@ -124,7 +126,8 @@ ContactForce<Real> contact_law(const typename ReferenceSystem<Real>::Vec3& n, Re
                                const typename ReferenceSystem<Real>::Vec3& v_rel,
                                const typename ReferenceSystem<Real>::Vec3& spin, Real radius_i,
                                const ReferencePair<Real>& pair);
-// Contact of sphere i with sphere j (force and torque on i). Coincident centres give no force.
+// Contact of sphere i with sphere j (force and torque on i). Coincident centres give no force
+// but their full overlap R_i + R_j (coincident = true).
 template <class Real>
 ContactForce<Real> sphere_contact(const ReferenceSystem<Real>& system, std::size_t i,
                                   std::size_t j);

@@ -93,6 +93,7 @@ struct DemSimulator::Bound {
     RotationBuffers rotation;
     BufferId velocity, angular_velocity, radius, material, max_overlap;
     BufferId wall_point, wall_normal, wall_material;
+    BufferId captured = kNoBuffer;  // the sinks' "captured" attribute, if the set has sinks
     ParticleBuffers particles;
     BroadphaseSettings settings;
 };
@@ -224,6 +225,9 @@ void DemSimulator::bind() {
     b->radius = id(spheres, "radius");
     b->material = id(spheres, "material");
     b->max_overlap = id(spheres, "max_overlap");
+    // Sinks mark what they captured (labsphere_data.hpp); the guard leaves those spheres be.
+    if (labsphere::has_labsphere_objects(set) && spheres.has_attribute(labsphere::kCaptured))
+        b->captured = id(spheres, labsphere::kCaptured);
     b->wall_point = id(walls, "point");
     b->wall_normal = id(walls, "normal");
     b->wall_material = id(walls, "material");
@@ -422,8 +426,11 @@ void DemSimulator::check_for_failures() {
     buffers.fill(check_status_, &no_failure, sizeof(vp_uint), 0, sizeof(vp_uint));
     buffers.fill(check_status_, &zero, sizeof(vp_uint), sizeof(vp_uint), 2 * sizeof(vp_uint));
     const auto& parameters = data_sets().active().parameters();
+    // Without sinks no sphere is captured; any buffer stands in for the unread argument.
+    const BufferId captured = b.captured != kNoBuffer ? b.captured : check_status_;
     kernels.set_args(check_kernel_, b.translation.position, b.translation.position_low, b.velocity,
-                     b.max_overlap, check_status_, to_cl(parameters.as<Float3>("domain_min")),
+                     b.max_overlap, captured, vp_uint(b.captured != kNoBuffer), check_status_,
+                     to_cl(parameters.as<Float3>("domain_min")),
                      to_cl(parameters.as<Float3>("domain_max")), kMaxOverlapRatio, b.spheres);
     kernels.enqueue_elements(check_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
     vp_uint status[3];

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/dem/dem_reference.hpp"
 #include "libcompute/simulators/dem/dem_simulator.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
 #include "simulators/dem/dem_scenarios.hpp"
@@ -368,6 +369,56 @@ TEST(FastStep, NonFiniteVelocityIsReported) {
     } catch (const Error& error) {
         EXPECT_THAT(error.what(), ::testing::HasSubstr("step 4: sphere 8 of 'spheres'"));
         EXPECT_THAT(error.what(), ::testing::HasSubstr("non-finite"));
+    }
+}
+
+// Two spheres on one point (the scene reader refuses that; a command or a bug can still make
+// it) overlap fully, R_i + R_j = 200% of a radius: every program stops at the first step, as for
+// any overlap above the limit, instead of letting them fall as one with "max overlap 0%". The
+// CPU reference measures the same overlap and, like the kernels, gives the pair no force (no
+// normal exists). Exact expectations: 1.0 / 0.5 = 2 is exact in float and double.
+TEST(FastStep, CoincidentSpheresStopEveryProgramAsTheReferenceMeasures) {
+    const auto scene = [] {
+        StepParameters parameters;  // gravity on: unguarded, the pair would fall together
+        DataSets sets;
+        auto& set = make_dem_data_set(sets.add("test"), parameters);
+        add_material(set, {});
+        for (int k = 0; k < 9; ++k)  // spheres 0..8 apart; 9 sits on 4
+            add_sphere(set, Sphere{.position = {3.0 * k, 0, 0}});
+        add_sphere(set, Sphere{.position = {12.0, 0, 0}});
+        return sets;
+    };
+    const auto initial = scene();
+    auto system = load_reference<double>(initial.active());
+    EXPECT_EQ(max_overlap_ratio(system), 2.0);
+    const auto contact = sphere_contact(system, 4, 9);
+    EXPECT_EQ(contact.overlap, 1.0);
+    EXPECT_TRUE(contact.coincident);
+    EXPECT_FALSE(contact.touching());  // no force: no direction to push along
+    EXPECT_EQ(contact.force.norm(), 0.0);
+
+    std::string messages[3];
+    const char* const programs[] = {"thesis", "fused", "fast"};
+    for (int p = 0; p < 3; ++p) {
+        DemSimulator simulator(testing::test_context(), scene(), with_program(programs[p]));
+        try {
+            simulator.run_iterations(10);
+            ADD_FAILURE() << programs[p] << ": expected the run to stop";
+        } catch (const Error& error) {
+            messages[p] = error.what();
+        }
+        EXPECT_EQ(simulator.steps(), 1u) << programs[p];
+        simulator.copy_to_host();
+        const auto& overlap =
+            simulator.data_sets().active().group(kSpheres).attribute("max_overlap");
+        EXPECT_EQ(overlap.at<float>(4), 2.0f) << programs[p];
+        EXPECT_EQ(overlap.at<float>(9), 2.0f) << programs[p];
+    }
+    EXPECT_THAT(messages[0], ::testing::HasSubstr("step 1: sphere 4 of 'spheres': overlap of 200"));
+    for (int p = 1; p < 3; ++p) {
+        ASSERT_NE(messages[p].find(": step"), std::string::npos) << messages[p];
+        EXPECT_EQ(messages[p].substr(messages[p].find(": step")),
+                  messages[0].substr(messages[0].find(": step")));
     }
 }
 
