@@ -146,12 +146,15 @@ __kernel void sph_forces(__global const float4* position, __global const float4*
     force[i] = (float4)(f, 0.0f);
 }
 
-/* status[0]: lowest particle with a non-finite position, velocity or force (0xffffffff: none);
- * status[1]: particles outside the tank; status[2], status[3]: bits of the largest |v| and |F|/m
- * (non-negative floats order like their bit patterns, so atomic_max on uint works). */
+/* The guards (docs/sph.md), the DEM's convention (dem_check): status[0]: lowest particle with a
+ * non-finite position, velocity or force (atomic_min; 0xffffffff: none), touched only by
+ * failing particles, so the every-step launch with measure = 0 costs one pass and a 16-byte
+ * read. With measure: status[1]: particles outside the tank; status[2], status[3]: bits of
+ * the largest |v| and |F|/m (non-negative floats order like their bit patterns, so atomic_max
+ * on uint works). */
 __kernel void sph_check(__global const float4* position, __global const float4* velocity,
                         __global const float4* force, __global uint* status,
-                        __global const vp_sph_params* params) {
+                        __global const vp_sph_params* params, const int measure) {
     const uint i = get_global_id(0);
     if (i >= params->particle_count)
         return;
@@ -165,6 +168,8 @@ __kernel void sph_check(__global const float4* position, __global const float4* 
         atomic_min(&status[0], i);
         return;
     }
+    if (!measure)
+        return;
     const float4 lower = params->domain_min;
     const float4 upper = params->domain_max;
     if (x.x < lower.x || x.y < lower.y || x.z < lower.z || x.x > upper.x || x.y > upper.y ||

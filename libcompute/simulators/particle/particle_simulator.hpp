@@ -70,6 +70,15 @@ class ParticleSimulator : public Simulator {
     // host attributes of the active data set.
     void copy_to_host() final;
 
+    // Why the run so far is not to be trusted although no step failed (a check that does not
+    // stop the run found a limit exceeded, e.g. SPH's time-step limits), with the figures; empty
+    // when every check passed. `viper run` exits non-zero with it.
+    virtual std::string failed_checks() const { return {}; }
+    // Runs on the current state the checks that are due only every few steps (SPH's time-step
+    // measurement), so that the end of a run is checked too; the default has none. Error as the
+    // check step's.
+    virtual void check_final_state() {}
+
   protected:
     // `label` names the simulator in messages ("DEM"); `programs` as for Simulator.
     ParticleSimulator(std::string name, std::string label, ComputeContext& context,

@@ -213,14 +213,14 @@ void SphFastStep::sort(const vp_sph_params& params) {
     ++sorts_;
 }
 
-void SphFastStep::step(const vp_sph_params& params) {
+std::uint32_t SphFastStep::step(const vp_sph_params& params) {
     if (!entered_)
         throw Error("SPH fast step: step() before enter()");
     ++steps_;
     stepped_ = true;
     last_params_ = params;
     if (binding_.count == 0)
-        return;
+        return 0;
     // The lists hold for the h they were made for (a larger h needs more candidates).
     if (sort_ || params.smoothing_length != sorted_h_)
         sort(params);
@@ -241,6 +241,7 @@ void SphFastStep::step(const vp_sph_params& params) {
     current_ = 1 - current_;
     sort_ = status[0] != 0;
     broken_ += status[1];
+    return status[1];
 }
 
 void SphFastStep::leave() {

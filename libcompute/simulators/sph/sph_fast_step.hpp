@@ -57,7 +57,8 @@ class SphFastStep {
     void enter(const SphFastBinding& binding, const vp_sph_params& params);
     // One velocity-Verlet step of docs/sph.md: v += dt/2 F/m; x += dt v (compensated); re-sort
     // when needed; density and pressure; forces; v += dt/2 F/m. Reads a 16-byte status back.
-    void step(const vp_sph_params& params);
+    // Returns the clusters whose new state is not finite (the forces kernel's flag; 0: none).
+    std::uint32_t step(const vp_sph_params& params);
     // Writes position, position_low, velocity, force, density and pressure of the state after
     // the last step to the binding's buffers in the original particle order (nothing to do
     // before the first step). The fast state stays valid: step() may go on.

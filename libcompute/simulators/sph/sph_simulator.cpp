@@ -1,6 +1,7 @@
 #include "libcompute/simulators/sph/sph_simulator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -208,27 +209,42 @@ void SphSimulator::advance_velocities() {
     integrator().advance_velocities(bound_->translation, bound_->particles, bound_->parameters.dt);
 }
 
+// The guards, every step (one mechanism with DEM's, docs/sph.md "Guards"): a device flag, the
+// lowest particle with a non-finite position, velocity or force, read back at once, so that no
+// frame or checkpoint is written from a broken state. Every check_interval steps the same pass
+// also measures |v|, |a| and the particles outside the tank for the time-step limits. The fast
+// program flags non-finite states in its own kernel (fast_step()): it is left for the data
+// model only when measuring.
 void SphSimulator::check() {
     const auto& b = *bound_;
-    if (b.particles == 0 || steps() % options_.check_interval != 0)
+    if (b.particles == 0)
+        return;
+    const bool measure = steps() % options_.check_interval == 0;
+    if (fast_current_ && !measure)
         return;
     leave_fast_program();
-    auto& buffers = context().buffers();
-    auto& kernels = context().kernels();
-    const vp_uint initial[4] = {kNoFailure, 0, 0, 0};
-    buffers.write(check_status_, 0, initial, sizeof(initial));
-    kernels.set_args(check_kernel_, b.translation.position, b.velocity, b.translation.force,
-                     check_status_, parameters_);
-    kernels.enqueue_elements(check_kernel_, b.particles, VP_PARTICLE_LOCAL_SIZE);
-    vp_uint status[4];
-    buffers.read(check_status_, 0, status, sizeof(status));
-    if (status[0] != kNoFailure) {
-        throw Error("SPH: particle " + std::to_string(status[0]) + " of group '" + options_.fluid +
-                    "' has a non-finite position, velocity or force after step " +
-                    std::to_string(steps()) + " (t = " + std::to_string(time()) +
-                    " s); the time step " + std::to_string(b.parameters.dt) +
-                    " s may be too large for the fluid's stiffness (docs/sph.md, time step)");
-    }
+    const auto status = run_check(measure);
+    if (status[0] != kNoFailure)
+        report_non_finite(status[0]);
+    if (measure)
+        record_measurement(status);
+}
+
+// A run's last steps since the last measuring check are measured too (a run shorter than
+// check_interval would otherwise never be).
+void SphSimulator::check_final_state() {
+    if (!bound_ || bound_->particles == 0 || measured_at_ == steps())
+        return;
+    leave_fast_program();
+    const auto status = run_check(true);
+    if (status[0] != kNoFailure)
+        report_non_finite(status[0]);
+    record_measurement(status);
+}
+
+void SphSimulator::record_measurement(const std::array<vp_uint, 4>& status) {
+    const auto& b = *bound_;
+    measured_at_ = steps();
     auto& d = diagnostics_;
     d.particles_outside = status[1];
     d.max_speed = std::bit_cast<float>(status[2]);
@@ -240,6 +256,43 @@ void SphSimulator::check() {
     // dt is stored as float: a dt set to a limit exceeds it by up to half an ulp.
     if (double(b.parameters.dt) > d.last_limits.smallest() * (1 + 1e-6))
         ++d.checks_over_limit;
+}
+
+std::array<vp_uint, 4> SphSimulator::run_check(bool measure) {
+    const auto& b = *bound_;
+    auto& buffers = context().buffers();
+    auto& kernels = context().kernels();
+    const vp_uint no_failure = kNoFailure, zero = 0;  // enqueued fills: no wait before the kernel
+    buffers.fill(check_status_, &no_failure, sizeof(vp_uint), 0, sizeof(vp_uint));
+    if (measure)
+        buffers.fill(check_status_, &zero, sizeof(vp_uint), sizeof(vp_uint), 3 * sizeof(vp_uint));
+    kernels.set_args(check_kernel_, b.translation.position, b.velocity, b.translation.force,
+                     check_status_, parameters_, cl_int(measure ? 1 : 0));
+    kernels.enqueue_elements(check_kernel_, b.particles, VP_PARTICLE_LOCAL_SIZE);
+    std::array<vp_uint, 4> status{};
+    buffers.read(check_status_, 0, status.data(), (measure ? 4 : 1) * sizeof(vp_uint));
+    return status;
+}
+
+void SphSimulator::report_non_finite(std::uint32_t particle) const {
+    throw Error("SPH: particle " + std::to_string(particle) + " of group '" + options_.fluid +
+                "' has a non-finite position, velocity or force after step " +
+                std::to_string(steps()) + " (t = " + std::to_string(time()) +
+                " s); the time step " + std::to_string(bound_->parameters.dt) +
+                " s may be too large for the fluid's stiffness (docs/sph.md, time step)");
+}
+
+std::string SphSimulator::failed_checks() const {
+    const auto& d = diagnostics_;
+    if (d.checks_over_limit == 0)
+        return {};
+    const auto& l = d.last_limits;
+    return "SPH: " + std::to_string(d.checks_over_limit) + " of " + std::to_string(d.checks) +
+           " checks found the time step dt = " + std::to_string(bound_->parameters.dt) +
+           " s above a stability limit (at the last check: CFL " + std::to_string(l.cfl) +
+           ", force " + std::to_string(l.force) + ", viscous " + std::to_string(l.viscous) +
+           ", walls " + std::to_string(l.wall) +
+           " s); the results are not to be trusted: lower dt (docs/sph.md, time step)";
 }
 
 // ---- the fast program (sph_fast_step.hpp) ---------------------------------------------------
@@ -256,7 +309,14 @@ void SphSimulator::fast_step() {
                          b.parameters);
             fast_current_ = true;
         }
-        fast_->step(b.parameters);
+        const std::uint32_t broken = fast_->step(b.parameters);
+        if (broken != 0) {
+            // Name the particle as the readable program does, from the data model's state.
+            advance_clock(static_cast<double>(b.parameters.dt));
+            leave_fast_program();
+            const auto status = run_check(false);
+            report_non_finite(status[0] != kNoFailure ? status[0] : 0);
+        }
     }
     advance_clock(static_cast<double>(b.parameters.dt));
 }

@@ -10,8 +10,9 @@
 //   "density and pressure"   ρ_i = Σ m W_poly6, p = EOS(ρ)
 //   "forces"                 pressure, viscosity, surface tension, gravity, walls
 //   "advance velocities"     v += dt/2 F/m
-//   "check"                  NaN/Inf (fatal, naming the particle), particles outside the tank,
-//                            peak |v| and |a| against the time-step limits (time_step_limits)
+//   "check"                  NaN/Inf (every step, fatal, naming the particle); every
+//                            check_interval steps: particles outside the tank, peak |v| and |a|
+//                            against the time-step limits (time_step_limits)
 //
 // The "fast" program is {"fast step", "check"}: the whole step as two vectorised kernels over
 // cell-sorted structure-of-arrays state (sph_fast_step.hpp, docs/sph.md "The fast program"),
@@ -23,6 +24,7 @@
 // is copied to the host before a batch of commands and what they changed is uploaded after it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -41,7 +43,8 @@ struct SphOptions : ParticleOptions {
     std::string fluid = kFluid;  // the particle group simulated
     // ParticleOptions::program: "readable" (the default) or "fast" (programs()); the
     // ParticleOptions::rebuild offset is a fraction of h/2.
-    // The check step reads its status back every this many steps (1: every step).
+    // The check step measures |v|, |a| and the time-step limits every this many steps (1: every
+    // step); non-finite states are looked for at every step whatever this is.
     std::uint32_t check_interval = 10;
 };
 
@@ -71,6 +74,10 @@ class SphSimulator final : public ParticleSimulator {
     static const std::vector<NamedProgram>& named_programs();
 
     const SphDiagnostics& diagnostics() const { return diagnostics_; }
+    // Checks that found dt above a time-step limit, with the limits; empty when none did.
+    std::string failed_checks() const override;
+    // Measures the current state unless the last check did (the end of a run).
+    void check_final_state() override;
     // The fast program's driver once it has run (else null), for its statistics.
     const SphFastStep* fast_step_driver() const { return fast_.get(); }
     std::uint32_t particle_count() const;
@@ -91,6 +98,10 @@ class SphSimulator final : public ParticleSimulator {
     void forces();
     void advance_velocities();
     void check();
+    // Launches sph_check (measure: also |v|, |a|, outside) and reads its status back.
+    std::array<vp_uint, 4> run_check(bool measure);
+    [[noreturn]] void report_non_finite(std::uint32_t particle) const;
+    void record_measurement(const std::array<vp_uint, 4>& status);  // into diagnostics_
     void fast_step();
 
     SphOptions options_;
@@ -101,6 +112,7 @@ class SphSimulator final : public ParticleSimulator {
     std::unique_ptr<SphFastStep> fast_;  // built on the first fast step
     bool fast_current_ = false;          // fast_ holds the current state (the AoS may be stale)
     SphDiagnostics diagnostics_;
+    std::uint64_t measured_at_ = UINT64_MAX;  // step of the last measuring check
 };
 
 }  // namespace viper::sph

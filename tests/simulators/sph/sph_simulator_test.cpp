@@ -318,6 +318,51 @@ TEST(SphSimulator, FastProgramNamesTheParticleThatGoesNonFinite) {
     }
 }
 
+// The guard runs at every step, not only at the measuring checks (every 10 steps): a velocity
+// made non-finite after step 3 stops the run at step 4 in both programs, naming the particle,
+// before anything (frame, checkpoint) could be written from that state. Particle 0: the NaN
+// reaches its neighbours through viscosity within the step, and 0 is still the lowest id.
+TEST(SphSimulator, NonFiniteStateStopsTheNextStepInEitherProgram) {
+    for (const char* name : {"readable", "fast"}) {
+        SphSimulator simulator(testing::test_context(), small_dam_break(EquationOfState::Tait),
+                               program(name));
+        simulator.run_iterations(3);
+        simulator.submit(
+            commands::SetAttributeElement{kFluid, "velocity", 0, Float3{std::nanf(""), 0, 0}});
+        try {
+            simulator.run_iterations(5);
+            ADD_FAILURE() << name << ": expected a failure";
+        } catch (const Error& error) {
+            EXPECT_NE(std::string(error.what())
+                          .find("particle 0 of group 'fluid' has a non-finite "
+                                "position, velocity or force after step 4"),
+                      std::string::npos)
+                << name << ": " << error.what();
+        }
+        EXPECT_EQ(simulator.steps(), 4u) << name;
+    }
+}
+
+// A dt above the measured limits that has not (yet) blown up is reported as a failed check,
+// with the figures, for `viper run` to exit non-zero on; within the limits nothing is.
+TEST(SphSimulator, ChecksOverTheLimitAreReportedAsFailedChecks) {
+    SphSimulator within(testing::test_context(), small_dam_break(EquationOfState::Tait));
+    within.run_iterations(10);
+    ASSERT_EQ(within.diagnostics().checks, 1u);
+    EXPECT_EQ(within.failed_checks(), "");
+    const double limit = within.diagnostics().last_limits.smallest();
+
+    auto sets = small_dam_break(EquationOfState::Tait);
+    sets.active().parameters().set("dt", static_cast<float>(3 * limit));
+    SphSimulator over(testing::test_context(), std::move(sets));
+    over.run_iterations(10);  // 10 steps at 3x the limit: still finite, but not to be trusted
+    ASSERT_EQ(over.diagnostics().checks_over_limit, 1u);
+    EXPECT_NE(over.failed_checks().find("SPH: 1 of 1 checks found the time step dt = "),
+              std::string::npos)
+        << over.failed_checks();
+    EXPECT_NE(over.failed_checks().find("above a stability limit"), std::string::npos);
+}
+
 TEST(SphSimulator, RefusesParticlesWhoseRadiusIsNotHalfTheSmoothingLength) {
     auto sets = small_dam_break(EquationOfState::Tait);
     sets.active().group(kFluid).attribute("radius").set(3, 0.1f);
