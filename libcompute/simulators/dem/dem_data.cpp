@@ -1,7 +1,12 @@
 #include "libcompute/simulators/dem/dem_data.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <optional>
+#include <type_traits>
+#include <variant>
+#include <vector>
 
 #include "libcompute/runtime/error.hpp"
 
@@ -15,6 +20,29 @@ float harmonic_mean(float a, float b) {
 
 Float3 to_float3(const Double3& v) {
     return Float3{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+
+std::string text(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+}
+
+// The material fields with their rule, in the order of the attributes.
+struct MaterialRule {
+    const char* attribute;
+    float Material::*field;
+    bool positive;  // else >= 0
+};
+constexpr MaterialRule kMaterialRules[] = {
+    {"density", &Material::density, true},
+    {"stiffness", &Material::stiffness, false},
+    {"normal_damping", &Material::normal_damping, false},
+    {"tangential_damping", &Material::tangential_damping, false},
+    {"friction", &Material::friction, false}};
+
+std::string material_problem(const MaterialRule& rule, double value) {
+    return rule.positive ? positive_problem(value) : non_negative_problem(value);
 }
 
 constexpr BufferFlags kSim = BufferFlags::Simulation;
@@ -81,10 +109,35 @@ ObjectGroup& add_wall_group(DataSet& data_set, std::string name) {
     return walls;
 }
 
+std::string positive_problem(double value) {
+    return value > 0 && std::isfinite(value) ? "" : "must be > 0 (got " + text(value) + ")";
+}
+
+std::string non_negative_problem(double value) {
+    return value >= 0 && std::isfinite(value) ? "" : "must be >= 0 (got " + text(value) + ")";
+}
+
+std::string finite_problem(std::span<const double> components) {
+    bool finite = true;
+    std::string got = "[";
+    for (std::size_t c = 0; c < components.size(); ++c) {
+        finite = finite && std::isfinite(components[c]);
+        got += (c == 0 ? "" : ", ") + text(components[c]);
+    }
+    return finite ? "" : "must be finite (got " + got + "])";
+}
+
+std::string material_index_problem(std::uint32_t index, std::size_t count) {
+    return index < count ? ""
+                         : "material " + std::to_string(index) + " does not exist (" +
+                               std::to_string(count) + " materials)";
+}
+
 std::uint32_t add_material(DataSet& data_set, const Material& m) {
-    if (!(m.density > 0) || !(m.stiffness >= 0) || !(m.normal_damping >= 0) ||
-        !(m.tangential_damping >= 0) || !(m.friction >= 0))
-        throw Error("material: density must be > 0 and stiffness, damping and friction >= 0");
+    for (const MaterialRule& rule : kMaterialRules)
+        if (const auto problem = material_problem(rule, m.*rule.field); !problem.empty())
+            throw Error("material: " + std::string(rule.attribute) + " " + problem +
+                        " (density must be > 0 and stiffness, damping and friction >= 0)");
     auto& materials = data_set.materials();
     const auto index = materials.add_objects(1);
     materials.attribute("density").set(index, m.density);
@@ -111,21 +164,20 @@ std::size_t add_sphere(DataSet& data_set, const Sphere& s, std::string_view grou
     auto& spheres = data_set.group(group_name);
     const auto prefix =
         "group '" + std::string(group_name) + "': sphere " + std::to_string(spheres.size()) + ": ";
-    if (!(s.radius > 0))
-        throw Error(prefix + "radius must be > 0");
-    if (s.material >= data_set.materials().size())
-        throw Error(prefix + "material " + std::to_string(s.material) + " does not exist (" +
-                    std::to_string(data_set.materials().size()) + " materials)");
+    if (const auto problem = positive_problem(s.radius); !problem.empty())
+        throw Error(prefix + "radius " + problem);
+    if (const auto problem = material_index_problem(s.material, data_set.materials().size());
+        !problem.empty())
+        throw Error(prefix + problem);
     double mass = s.mass;
     if (mass == 0) {
         mass = 4.0 / 3.0 * std::numbers::pi * s.radius * s.radius * s.radius *
                material(data_set, s.material).density;
     }
-    if (!(mass > 0))
-        throw Error(prefix + "mass must be > 0");
-    for (const double v : s.position)
-        if (!std::isfinite(v))
-            throw Error(prefix + "position must be finite");
+    if (const auto problem = positive_problem(mass); !problem.empty())
+        throw Error(prefix + "mass " + problem);
+    if (const auto problem = finite_problem(s.position); !problem.empty())
+        throw Error(prefix + "position " + problem);
 
     const auto index = spheres.add_objects(1);
     Float3 hi, lo;
@@ -153,10 +205,10 @@ std::size_t add_wall(DataSet& data_set, const Wall& w, std::string_view group_na
     if (!(length > 0))
         throw Error("group '" + std::string(group_name) + "': wall " +
                     std::to_string(walls.size()) + ": normal must not be zero");
-    if (w.material >= data_set.materials().size())
+    if (const auto problem = material_index_problem(w.material, data_set.materials().size());
+        !problem.empty())
         throw Error("group '" + std::string(group_name) + "': wall " +
-                    std::to_string(walls.size()) + ": material " + std::to_string(w.material) +
-                    " does not exist");
+                    std::to_string(walls.size()) + ": " + problem);
     const auto index = walls.add_objects(1);
     walls.attribute("point").set(index, to_float3(w.point));
     walls.attribute("normal").set(
@@ -180,6 +232,114 @@ Double3 centre(const ObjectGroup& spheres, std::size_t index) {
     const auto& hi = spheres.attribute("position").at<Float3>(index);
     const auto& lo = spheres.attribute("position_low").at<Float3>(index);
     return {double(hi.x) + double(lo.x), double(hi.y) + double(lo.y), double(hi.z) + double(lo.z)};
+}
+
+namespace {
+
+std::vector<double> components(const Value& value) {
+    return std::visit(
+        [](const auto& v) -> std::vector<double> {
+            using T = std::decay_t<decltype(v)>;
+            if constexpr (std::is_same_v<T, float>)
+                return {double(v)};
+            else if constexpr (std::is_same_v<T, Float3>)
+                return {double(v.x), double(v.y), double(v.z)};
+            else if constexpr (std::is_same_v<T, Quaternion>)
+                return {double(v.x), double(v.y), double(v.z), double(v.w)};
+            else
+                return {};
+        },
+        value);
+}
+
+// Throws for the first element of `group` breaking a rule, naming where.
+class Validator {
+  public:
+    explicit Validator(const DataSet& set) : set_(set) {}
+
+    [[noreturn]] void fail(std::string_view group, std::string_view attribute,
+                           std::optional<std::size_t> element, const std::string& problem) const {
+        std::string where = "data set '" + set_.name() + "', ";
+        where += group.empty() ? std::string("parameters") : "group '" + std::string(group) + "'";
+        where += ", attribute '" + std::string(attribute) + "'";
+        if (element)
+            where += ", element " + std::to_string(*element);
+        throw Error(where + ": " + problem);
+    }
+    void finite(const ObjectGroup& group, const char* attribute) const {
+        const auto& a = group.attribute(attribute);
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if (const auto problem = finite_problem(components(a.get(i))); !problem.empty())
+                fail(group.name(), attribute, i, problem);
+    }
+    void positive(const ObjectGroup& group, const char* attribute) const {
+        const auto& a = group.attribute(attribute);
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if (const auto problem = positive_problem(a.at<float>(i)); !problem.empty())
+                fail(group.name(), attribute, i, problem);
+    }
+    void material_indices(const ObjectGroup& group) const {
+        const auto& a = group.attribute("material");
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if (const auto problem =
+                    material_index_problem(a.at<std::uint32_t>(i), set_.materials().size());
+                !problem.empty())
+                fail(group.name(), "material", i, problem);
+    }
+
+  private:
+    const DataSet& set_;
+};
+
+}  // namespace
+
+void validate_dem_data_set(const DataSet& set, std::string_view spheres_name,
+                           std::string_view walls_name) {
+    const Validator check(set);
+    const auto& parameters = set.parameters();
+    if (const auto problem = positive_problem(parameters.as<float>("dt")); !problem.empty())
+        check.fail("", "dt", std::nullopt, problem);
+    for (const char* vector : {"gravity", "external_force", "domain_min", "domain_max"})
+        if (const auto problem = finite_problem(components(parameters.value(vector)));
+            !problem.empty())
+            check.fail("", vector, std::nullopt, problem);
+    const auto lower = parameters.as<Float3>("domain_min"),
+               upper = parameters.as<Float3>("domain_max");
+    if (!(lower.x < upper.x && lower.y < upper.y && lower.z < upper.z))
+        check.fail("", "domain_max", std::nullopt,
+                   "must be greater than domain_min in every component");
+
+    const auto& materials = set.materials();
+    for (const MaterialRule& rule : kMaterialRules)
+        for (std::size_t i = 0; i < materials.size(); ++i)
+            if (const auto problem =
+                    material_problem(rule, materials.attribute(rule.attribute).at<float>(i));
+                !problem.empty())
+                check.fail("materials", rule.attribute, i, problem);
+
+    const auto& spheres = set.group(spheres_name);
+    for (std::size_t i = 0; i < spheres.size(); ++i) {
+        const Double3 x = centre(spheres, i);
+        if (const auto problem = finite_problem(x); !problem.empty())
+            check.fail(spheres.name(), "position", i, problem + " (position + position_low)");
+    }
+    for (const char* attribute :
+         {"velocity", "angular_velocity", "orientation", "force", "torque", "max_overlap"})
+        check.finite(spheres, attribute);
+    check.positive(spheres, "radius");
+    check.positive(spheres, "mass");
+    check.material_indices(spheres);
+
+    const auto& walls = set.group(walls_name);
+    check.finite(walls, "point");
+    check.finite(walls, "normal");
+    const auto& normal = walls.attribute("normal");
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+        const auto n = normal.at<Float3>(i);
+        if (!(n.x * n.x + n.y * n.y + n.z * n.z > 0))
+            check.fail(walls.name(), "normal", i, "must not be zero");
+    }
+    check.material_indices(walls);
 }
 
 }  // namespace viper::dem

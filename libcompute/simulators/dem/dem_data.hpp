@@ -8,7 +8,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
+#include <string_view>
 
 #include "libcompute/runtime/data/data_set.hpp"
 
@@ -76,6 +78,22 @@ std::size_t add_wall(DataSet& data_set, const Wall& wall, std::string_view group
 // Six inward-facing walls of the box [min, max].
 void add_box_walls(DataSet& data_set, const Double3& min, const Double3& max,
                    std::uint32_t material = 0, std::string_view group = kWalls);
+
+// ---- the rules of a DEM data set (docs/dem.md, "Data layout") ----
+// add_material, add_sphere and add_wall enforce them for what they add; validate_dem_data_set
+// checks a whole data set that was not built through them (a checkpoint): dt > 0, finite
+// vectors, domain_min < domain_max, the material rules, radius and mass > 0, finite positions
+// (hi + lo), velocities, spins, orientations, forces and torques, non-zero wall normals and
+// material indices in range. Error naming the data set, group, attribute, element and reason:
+// "data set 'pour', group 'spheres', attribute 'radius', element 3: must be > 0 (got -0.5)".
+void validate_dem_data_set(const DataSet& data_set, std::string_view spheres = kSpheres,
+                           std::string_view walls = kWalls);
+// The reason `value` breaks "> 0 and finite" / ">= 0 and finite" / "finite", or empty.
+std::string positive_problem(double value);
+std::string non_negative_problem(double value);
+std::string finite_problem(std::span<const double> components);
+// The reason `index` is no material of `count`, or empty.
+std::string material_index_problem(std::uint32_t index, std::size_t count);
 
 // The exact centre of sphere i: position + position_low in double.
 Double3 centre(const ObjectGroup& spheres, std::size_t index);

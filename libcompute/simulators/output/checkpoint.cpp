@@ -6,6 +6,7 @@
 #include "libcompute/simulators/output/checkpoint.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -16,7 +17,9 @@
 #include <utility>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/dem/dem_data.hpp"
 #include "libcompute/simulators/output/atomic_file.hpp"
+#include "libcompute/simulators/sph/sph_data.hpp"
 
 namespace viper::output {
 
@@ -576,6 +579,39 @@ Checkpoint load_checkpoint(const std::filesystem::path& path) {
         std::span<const std::byte>(reinterpret_cast<const std::byte*>(content.data()),
                                    content.size()),
         path.string());
+}
+
+std::string scene_content_hash(const DataSets& data_sets) {
+    const std::vector<std::byte> bytes = serialize_checkpoint(data_sets, {});
+    return hex(fnv1a64(std::span<const std::byte>(bytes).subspan(kCheckpointHeaderSize)));
+}
+
+void validate_checkpoint(const Checkpoint& checkpoint, std::string_view source_name) {
+    const std::string source(source_name);
+    const auto& meta = checkpoint.meta;
+    // Beyond 2^53 the double clock cannot tell steps apart, and no run gets near it.
+    constexpr std::uint64_t kLastStep = std::uint64_t{1} << 53;
+    if (meta.step > kLastStep)
+        throw Error(source + ": meta: step " + std::to_string(meta.step) +
+                    " is beyond 2^53, which no run reaches (a damaged or forged checkpoint)");
+    if (!std::isfinite(meta.time) || meta.time < 0)
+        throw Error(source + ": meta: time must be finite and >= 0 (got " +
+                    std::to_string(meta.time) + ")");
+    const auto record = meta.values.find(kMetaSimulator);
+    const std::string simulator = record == meta.values.end() ? "dem" : record->second;
+    for (const DataSet& set : checkpoint.data_sets.all()) {
+        try {
+            if (simulator == "dem")
+                dem::validate_dem_data_set(set);
+            else if (simulator == "sph")
+                sph::validate_sph_data_set(set);
+            else
+                throw Error("meta: simulator '" + simulator +
+                            "' is none this viper knows (dem, sph)");
+        } catch (const Error& error) {
+            throw Error(source + ": " + error.what());
+        }
+    }
 }
 
 }  // namespace viper::output

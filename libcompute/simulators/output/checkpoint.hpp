@@ -34,7 +34,8 @@
 // Loading refuses, with a message naming the file and the problem: a file that is not a
 // checkpoint, a newer version, another byte order, a truncated file (naming what was being
 // read: "expected 1600 bytes of attribute 'spheres.velocity' of data set 'pour', found 1000"),
-// a checksum mismatch and anything inconsistent in the payload.
+// a checksum mismatch and anything inconsistent in the payload. Values that are well formed but
+// impossible (dt <= 0, a NaN position) are validate_checkpoint's to refuse.
 #pragma once
 
 #include <cstddef>
@@ -74,5 +75,21 @@ Checkpoint load_checkpoint(const std::filesystem::path& path);
 // The same in memory (tests, sending state over a network); `source` names the bytes in errors.
 std::vector<std::byte> serialize_checkpoint(const DataSets& data_sets, const CheckpointMeta& meta);
 Checkpoint deserialize_checkpoint(std::span<const std::byte> bytes, std::string_view source);
+
+// ---- what a simulator's run records in the meta values, and checks on a restart ----
+inline constexpr const char* kMetaSimulator = "simulator";       // "dem" (the default) or "sph"
+inline constexpr const char* kMetaScene = "scene";               // the scene's name
+inline constexpr const char* kMetaSceneSource = "scene_source";  // the file it was read from
+inline constexpr const char* kMetaSceneHash = "scene_hash";      // scene_content_hash()
+
+// FNV-1a 64 (hex) of the data sets as serialize_checkpoint writes them: the scene's canonical
+// content (what it built, whatever the file's formatting), the same on every run of the scene.
+std::string scene_content_hash(const DataSets& data_sets);
+
+// Loading checks a checkpoint's structure; this checks its values with the rules a scene obeys
+// (dem::validate_dem_data_set, sph::validate_sph_data_set, by meta "simulator"): a finite,
+// non-negative time, a step count a run can reach (< 2^53), and every data set. Error starting
+// with `source`, naming the data set, group, attribute and element.
+void validate_checkpoint(const Checkpoint& checkpoint, std::string_view source);
 
 }  // namespace viper::output

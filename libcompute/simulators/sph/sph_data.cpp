@@ -302,4 +302,38 @@ std::size_t add_lattice_block(DataSet& data_set, const Double3& min, const Doubl
     return added;
 }
 
+void validate_sph_data_set(const DataSet& set, std::string_view fluid_name) {
+    const std::string where = "data set '" + set.name() + "', ";
+    try {
+        validate(fluid_parameters(set));  // the rules of make_sph_data_set
+    } catch (const Error& error) {
+        throw Error(where + "parameters: " + error.what());
+    }
+    const auto& fluid = set.group(fluid_name);
+    const auto fail = [&](const char* attribute, std::size_t i, const std::string& problem) {
+        throw Error(where + "group '" + fluid.name() + "', attribute '" + attribute +
+                    "', element " + std::to_string(i) + ": " + problem);
+    };
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+        const Double3 x = dem::centre(fluid, i);
+        if (const auto problem = dem::finite_problem(x); !problem.empty())
+            fail("position", i, problem + " (position + position_low)");
+        for (const char* attribute : {"velocity", "force"}) {
+            const auto v = fluid.attribute(attribute).at<Float3>(i);
+            const double components[] = {v.x, v.y, v.z};
+            if (const auto problem = dem::finite_problem(components); !problem.empty())
+                fail(attribute, i, problem);
+        }
+        for (const char* attribute : {"density", "pressure"}) {
+            const double value = fluid.attribute(attribute).at<float>(i);
+            if (const auto problem = dem::finite_problem({&value, 1}); !problem.empty())
+                fail(attribute, i, problem);
+        }
+        for (const char* attribute : {"mass", "radius"})
+            if (const auto problem = dem::positive_problem(fluid.attribute(attribute).at<float>(i));
+                !problem.empty())
+                fail(attribute, i, problem);
+    }
+}
+
 }  // namespace viper::sph

@@ -102,6 +102,12 @@ FluidParameters fluid_parameters(const DataSet& data_set);
 // The device view of the parameters for `count` particles.
 vp_sph_params device_parameters(const FluidParameters& fluid, std::uint32_t count);
 
+// The rules of an SPH data set that was not built through make_sph_data_set and add_particle (a
+// checkpoint): the parameters as make_sph_data_set checks them, finite particle positions
+// (hi + lo), velocities, forces, densities and pressures, mass and radius > 0. Error naming the
+// data set, group, attribute, element and reason (dem::validate_dem_data_set's form).
+void validate_sph_data_set(const DataSet& data_set, std::string_view fluid = kFluid);
+
 // Appends one particle (mass and radius from the parameters); returns its index.
 std::size_t add_particle(DataSet& data_set, const Double3& position, const Double3& velocity = {},
                          std::string_view group = kFluid);

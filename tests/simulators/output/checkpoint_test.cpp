@@ -5,9 +5,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <functional>
+#include <limits>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/sph/sph_data.hpp"
 #include "simulators/output/output_test_support.hpp"
 
 namespace viper::output {
@@ -343,6 +347,142 @@ TEST(CheckpointErrors, ForeignFilesNewerVersionsAndOtherByteOrders) {
     auto longer = serialize_checkpoint(make_state(), {});
     longer.push_back(std::byte{0});
     EXPECT_THAT(error_of(longer), HasSubstr("1 unexpected bytes after the payload"));
+}
+
+// ---- values: a valid checksum does not make a state possible (validate_checkpoint) ----
+
+// What validate_checkpoint says of `sets` written and read back (a checksummed, well-formed
+// file), or "(no error)".
+std::string validation_error(const DataSets& sets, const CheckpointMeta& meta) {
+    const Checkpoint checkpoint = load_bytes(serialize_checkpoint(sets, meta));
+    try {
+        validate_checkpoint(checkpoint, "state.ckp");
+    } catch (const Error& error) {
+        return error.what();
+    }
+    return "(no error)";
+}
+
+CheckpointMeta meta_of(const char* simulator) {
+    CheckpointMeta meta;
+    meta.step = 1000;
+    meta.time = 0.1;
+    meta.values = {{kMetaSimulator, simulator}};
+    return meta;
+}
+
+// make_spheres (3 spheres, 2 materials, 6 box walls) with one thing damaged.
+std::string dem_error(const std::function<void(DataSet&)>& damage,
+                      CheckpointMeta meta = meta_of("dem")) {
+    DataSets sets;
+    damage(sets.add(test::make_spheres()));
+    return validation_error(sets, meta);
+}
+
+DataSets small_tank() {
+    DataSets sets;
+    auto& set = sets.add("tank");
+    sph::make_sph_data_set(set, sph::fluid_for_spacing(0.01, 20.0));
+    sph::add_lattice_block(set, {0, 0, 0}, {0.03, 0.03, 0.03}, 0.01);  // 27 particles
+    return sets;
+}
+
+TEST(CheckpointValues, ValidDemAndSphStatesAreAccepted) {
+    EXPECT_EQ(dem_error([](DataSet&) {}), "(no error)");
+    EXPECT_EQ(validation_error(small_tank(), meta_of("sph")), "(no error)");
+}
+
+TEST(CheckpointValues, ImpossibleDemValuesAreRefusedNamingTheAttributeAndElement) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float inf = std::numeric_limits<float>::infinity();
+    const auto sphere = [](DataSet& set, const char* attribute, std::size_t i, Value value) {
+        set.group(dem::kSpheres).attribute(attribute).set(i, value);
+    };
+    EXPECT_EQ(dem_error([](DataSet& set) { set.parameters().set("dt", 0.f); }),
+              "state.ckp: data set 'pour', parameters, attribute 'dt': must be > 0 (got 0)");
+    EXPECT_EQ(dem_error([&](DataSet& set) { set.parameters().set("dt", nan); }),
+              "state.ckp: data set 'pour', parameters, attribute 'dt': must be > 0 (got nan)");
+    EXPECT_EQ(dem_error([&](DataSet& set) { sphere(set, "radius", 1, -0.5f); }),
+              "state.ckp: data set 'pour', group 'spheres', attribute 'radius', element 1: must "
+              "be > 0 (got -0.5)");
+    EXPECT_EQ(dem_error([&](DataSet& set) { sphere(set, "radius", 2, 0.f); }),
+              "state.ckp: data set 'pour', group 'spheres', attribute 'radius', element 2: must "
+              "be > 0 (got 0)");
+    EXPECT_EQ(dem_error([&](DataSet& set) { sphere(set, "mass", 0, -1.f); }),
+              "state.ckp: data set 'pour', group 'spheres', attribute 'mass', element 0: must be "
+              "> 0 (got -1)");
+    EXPECT_EQ(dem_error([&](DataSet& set) {
+                  sphere(set, "position", 0, Float3{inf, 2000, -0.1f});
+              }),
+              "state.ckp: data set 'pour', group 'spheres', attribute 'position', element 0: must "
+              "be finite (got [inf, 2000, -0.1]) (position + position_low)");
+    EXPECT_EQ(dem_error([&](DataSet& set) {
+                  sphere(set, "velocity", 2, Float3{0, nan, 0});
+              }),
+              "state.ckp: data set 'pour', group 'spheres', attribute 'velocity', element 2: must "
+              "be finite (got [0, nan, 0])");
+    EXPECT_EQ(dem_error([&](DataSet& set) { sphere(set, "material", 1, std::uint32_t{7}); }),
+              "state.ckp: data set 'pour', group 'spheres', attribute 'material', element 1: "
+              "material 7 does not exist (2 materials)");
+    EXPECT_EQ(dem_error([](DataSet& set) {
+                  set.group(dem::kWalls).attribute("material").set(4, Value{std::uint32_t{2}});
+              }),
+              "state.ckp: data set 'pour', group 'walls', attribute 'material', element 4: "
+              "material 2 does not exist (2 materials)");
+    EXPECT_EQ(dem_error([](DataSet& set) { set.materials().attribute("density").set(1, -1.f); }),
+              "state.ckp: data set 'pour', group 'materials', attribute 'density', element 1: "
+              "must be > 0 (got -1)");
+}
+
+TEST(CheckpointValues, ImpossibleStepCountsAndTimesAreRefused) {
+    auto meta = meta_of("dem");
+    meta.step = std::numeric_limits<std::uint64_t>::max() - 3;  // "near 2^64": a forged counter
+    EXPECT_EQ(dem_error([](DataSet&) {}, meta),
+              "state.ckp: meta: step 18446744073709551612 is beyond 2^53, which no run reaches (a "
+              "damaged or forged checkpoint)");
+    meta = meta_of("dem");
+    meta.time = std::nan("");
+    EXPECT_THAT(dem_error([](DataSet&) {}, meta),
+                StartsWith("state.ckp: meta: time must be finite and >= 0 (got "));
+    meta.time = -1;
+    EXPECT_THAT(dem_error([](DataSet&) {}, meta),
+                StartsWith("state.ckp: meta: time must be finite and >= 0 (got -1"));
+    meta = meta_of("lbm");
+    EXPECT_EQ(dem_error([](DataSet&) {}, meta),
+              "state.ckp: meta: simulator 'lbm' is none this viper knows (dem, sph)");
+}
+
+TEST(CheckpointValues, ImpossibleSphValuesAreRefusedNamingTheAttributeAndElement) {
+    auto sets = small_tank();
+    sets.active().parameters().set("dt", -1e-3f);
+    EXPECT_EQ(validation_error(sets, meta_of("sph")),
+              "state.ckp: data set 'tank', parameters: SPH parameter 'dt' must be > 0 (got "
+              "-0.001000)");
+    sets = small_tank();
+    sets.active()
+        .group(sph::kFluid)
+        .attribute("velocity")
+        .set(26, Value{Float3{0, 0, -std::numeric_limits<float>::infinity()}});
+    EXPECT_EQ(validation_error(sets, meta_of("sph")),
+              "state.ckp: data set 'tank', group 'fluid', attribute 'velocity', element 26: must "
+              "be finite (got [0, 0, -inf])");
+    sets = small_tank();
+    sets.active().group(sph::kFluid).attribute("density").set(3, Value{std::nanf("")});
+    EXPECT_EQ(validation_error(sets, meta_of("sph")),
+              "state.ckp: data set 'tank', group 'fluid', attribute 'density', element 3: must "
+              "be finite (got [nan])");
+}
+
+// The scene identity a run records: the same content gives the same hash, any change another.
+TEST(CheckpointValues, TheSceneContentHashFollowsTheContent) {
+    DataSets a, b, c;
+    a.add(test::make_spheres());
+    b.add(test::make_spheres());
+    c.add(test::make_spheres());
+    c.active().group(dem::kSpheres).attribute("radius").set(0, Value{0.51f});
+    EXPECT_EQ(scene_content_hash(a), scene_content_hash(b));
+    EXPECT_NE(scene_content_hash(a), scene_content_hash(c));
+    EXPECT_THAT(scene_content_hash(a), ::testing::MatchesRegex("0x[0-9a-f]{16}"));
 }
 
 }  // namespace
