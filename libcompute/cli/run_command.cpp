@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,7 +35,8 @@ struct RunOptions : SimulationChoices {
     std::optional<std::uint64_t> every;
     std::string checkpoint;  // file to write
     std::uint64_t checkpoint_every = 0;
-    std::string restart;  // checkpoint to continue from
+    std::string restart;             // checkpoint to continue from
+    bool allow_other_scene = false;  // restart a checkpoint another scene wrote
     bool quiet = false;
 };
 
@@ -100,7 +102,8 @@ struct RunOutputs {
     std::uint64_t every = 0;
     std::string checkpoint_path;
     std::uint64_t checkpoint_every = 0;
-    std::string simulator;  // recorded in the checkpoint ("dem", "sph")
+    std::string simulator;                                 // "dem", "sph"
+    std::map<std::string, std::string> checkpoint_values;  // simulator and scene, for restarts
 };
 
 // The outputs the command line and the scene's "run" section ask for (the command line wins);
@@ -179,8 +182,8 @@ std::string describe_written(const RunOutputs& outputs, std::uint64_t frames) {
 // Runs `steps` steps with the outputs and the progress line. On a failure it keeps what was
 // computed: the state goes to "<checkpoint>.failed" (never over the last good checkpoint)
 // before the error propagates. Returns the seconds the steps took and the frames written.
-RunReport run_with_outputs(Simulator& simulator, std::uint64_t steps, const RunOutputs& outputs,
-                           std::size_t particles, bool quiet) {
+RunReport run_with_outputs(ParticleSimulator& simulator, std::uint64_t steps,
+                           const RunOutputs& outputs, std::size_t particles, bool quiet) {
     auto& set = simulator.data_sets().active();
     std::string checkpoint_path = outputs.checkpoint_path;
     std::uint64_t frames_written = 0;
@@ -191,9 +194,8 @@ RunReport run_with_outputs(Simulator& simulator, std::uint64_t steps, const RunO
     };
     const auto write_checkpoint = [&] {
         simulator.copy_to_host();
-        output::save_checkpoint(
-            checkpoint_path, simulator.data_sets(),
-            {simulator.steps(), simulator.time(), {{"simulator", outputs.simulator}}});
+        output::save_checkpoint(checkpoint_path, simulator.data_sets(),
+                                {simulator.steps(), simulator.time(), outputs.checkpoint_values});
     };
     const bool frames = writes_frames(outputs);
     const bool checkpoints = !checkpoint_path.empty() && outputs.checkpoint_every > 0;
@@ -232,6 +234,7 @@ RunReport run_with_outputs(Simulator& simulator, std::uint64_t steps, const RunO
         throw;
     }
     progress.finish(simulator.steps());
+    simulator.check_final_state();  // the last steps' measurement, before the summary
     if (!checkpoint_path.empty())
         write_checkpoint();
     simulator.copy_to_host();
@@ -243,13 +246,14 @@ void run(const RunOptions& options) {
         options.scene.empty() ? scene::load_default_scene() : scene::load_scene(options.scene);
     const std::string scene_summary = scene::summary(loaded);  // before the plan takes the data
     SimulationPlan plan = plan_simulation(loaded, options);
-    const RunOutputs outputs = choose_outputs(options, loaded, plan.particles, plan.simulator);
+    RunOutputs outputs = choose_outputs(options, loaded, plan.particles, plan.simulator);
+    outputs.checkpoint_values = checkpoint_values(plan);
     if (!options.quiet)
         std::cerr << describe_outputs(outputs) << "\n" << scene_summary;
     for (const auto& warning : loaded.warnings)
         std::cerr << "warning: " << warning << "\n";
     if (!options.restart.empty())
-        restart_from(options.restart, plan);
+        restart_from(options.restart, plan, options.allow_other_scene);
     if (!options.quiet)
         print_preamble(plan.data_sets.active(), plan.simulator);
 
@@ -262,6 +266,9 @@ void run(const RunOptions& options) {
     const std::size_t count = simulator->data_sets().active().group(particles).size();
     const RunReport report = run_with_outputs(*simulator, steps, outputs, count, options.quiet);
     print_summary(*simulator, report);
+    // A run whose checks found a limit exceeded kept its outputs but must not pass for a good one.
+    if (const std::string failed = simulator->failed_checks(); !failed.empty())
+        throw Error(failed);
 }
 
 void add_run_command(CLI::App& app) {
@@ -280,8 +287,14 @@ void add_run_command(CLI::App& app) {
     command->add_option("--checkpoint", options->checkpoint, "Checkpoint file to write");
     command->add_option("--checkpoint-every", options->checkpoint_every,
                         "Write the checkpoint every K steps (and at the end)");
-    command->add_option("--restart", options->restart, "Continue from a checkpoint file")
-        ->check(CLI::ExistingFile);
+    auto* restart =
+        command->add_option("--restart", options->restart, "Continue from a checkpoint file")
+            ->check(CLI::ExistingFile);
+    command
+        ->add_flag("--allow-other-scene", options->allow_other_scene,
+                   "With --restart: accept a checkpoint another scene wrote (its state then "
+                   "runs under this scene's options)")
+        ->needs(restart);
     command->add_flag("-q,--quiet", options->quiet, "No progress output");
     command->callback([options] { run(*options); });
 }

@@ -117,23 +117,70 @@ SimulationPlan plan_simulation(scene::Scene& scene, const SimulationChoices& cho
     plan.simulator = kind.name;
     plan.label = kind.label;
     plan.particles = kind.particles;
+    plan.scene_name = scene.name;
+    plan.scene_source = scene.source;
+    plan.scene_hash = output::scene_content_hash(scene.data_sets);
     plan.data_sets = std::move(scene.data_sets);
     plan.broadphase = choose_broadphase(choices, scene);
     plan.program = choose_program(choices, scene, kind, plan);
     return plan;
 }
 
-void restart_from(const std::string& path, SimulationPlan& plan) {
+namespace {
+
+std::string meta_value(const output::CheckpointMeta& meta, const char* key) {
+    const auto record = meta.values.find(key);
+    return record == meta.values.end() ? "" : record->second;
+}
+
+// "scene 'pour' (pour.json, content 0x…)".
+std::string describe_scene(const std::string& name, const std::string& source,
+                           const std::string& hash) {
+    return "scene '" + name + "' (" + (source.empty() ? "no file" : source) + ", content " + hash +
+           ")";
+}
+
+}  // namespace
+
+void restart_from(const std::string& path, SimulationPlan& plan, bool allow_other_scene) {
     auto checkpoint = output::load_checkpoint(path);
-    const auto record = checkpoint.meta.values.find("simulator");
-    const std::string written_by = record == checkpoint.meta.values.end() ? "dem" : record->second;
+    const auto& meta = checkpoint.meta;
+    const std::string recorded = meta_value(meta, output::kMetaSimulator);
+    const std::string written_by = recorded.empty() ? "dem" : recorded;
     if (written_by != plan.simulator)
         throw Error("--restart " + path + ": a checkpoint of a '" + written_by +
                     "' run, not of this '" + plan.simulator + "' scene");
+    output::validate_checkpoint(checkpoint, "--restart " + path);
+    // The checkpoint's state under this scene's options (dt is the checkpoint's, but the program,
+    // outputs and steps are the scene's): only meant for the scene that wrote it.
+    const std::string name = meta_value(meta, output::kMetaScene);
+    const std::string hash = meta_value(meta, output::kMetaSceneHash);
+    if (hash.empty()) {
+        std::cerr << "warning: --restart " << path
+                  << ": the checkpoint does not record its scene (written by an older viper); "
+                     "it cannot be checked to belong to this scene\n";
+    } else if (name != plan.scene_name || hash != plan.scene_hash) {
+        const std::string mismatch =
+            "--restart " + path + ": the checkpoint is of " +
+            describe_scene(name, meta_value(meta, output::kMetaSceneSource), hash) +
+            ", not of this " + describe_scene(plan.scene_name, plan.scene_source, plan.scene_hash);
+        if (!allow_other_scene)
+            throw Error(mismatch +
+                        "; restart it with its own scene, or pass --allow-other-scene to run its "
+                        "state under this scene's options");
+        std::cerr << "warning: " << mismatch << " (--allow-other-scene)\n";
+    }
     plan.data_sets = std::move(checkpoint.data_sets);
     plan.resumed = checkpoint.meta;
     plan.restarted = true;
     std::cerr << "restarting from " << path << " at step " << checkpoint.meta.step << "\n";
+}
+
+std::map<std::string, std::string> checkpoint_values(const SimulationPlan& plan) {
+    return {{output::kMetaSimulator, plan.simulator},
+            {output::kMetaScene, plan.scene_name},
+            {output::kMetaSceneSource, plan.scene_source},
+            {output::kMetaSceneHash, plan.scene_hash}};
 }
 
 std::unique_ptr<ParticleSimulator> start_simulation(ComputeContext& context, SimulationPlan plan) {

@@ -2,7 +2,7 @@
 // turn a scene and the command line into a running particle simulator.
 //
 //   SimulationPlan plan = plan_simulation(scene, choices);  // choices, no device yet
-//   restart_from(checkpoint, plan);                         // optional
+//   restart_from(checkpoint, plan);                         // optional: same scene only
 //   ComputeContext context(...);
 //   auto simulator = start_simulation(context, std::move(plan));     // DEM or SPH, clock set
 //
@@ -11,6 +11,7 @@
 // checkpoint's (docs/scene-format.md, docs/dem.md).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -59,6 +60,9 @@ struct SimulationPlan {
     ChosenBroadphase broadphase;
     std::string program;
     bool restarted = false;
+    // The scene the plan was made from, recorded in its checkpoints (checkpoint_values()) and
+    // checked on a restart: name, source file, output::scene_content_hash of its data sets.
+    std::string scene_name, scene_source, scene_hash;
 };
 
 // Takes the scene's data sets. The program is the command line's, else the scene's
@@ -66,9 +70,14 @@ struct SimulationPlan {
 // program has no such steps; asking for fast explicitly gets the simulator's refusal), said on
 // stderr. Error for a program the scene's simulator does not have.
 SimulationPlan plan_simulation(scene::Scene& scene, const SimulationChoices& choices);
-// The checkpoint's data sets, step and time replace the plan's; Error when another simulator's
-// run wrote it (checkpoints from before the record count as DEM).
-void restart_from(const std::string& checkpoint, SimulationPlan& plan);
+// The checkpoint's data sets, step and time replace the plan's. Error when another simulator's
+// run wrote it (checkpoints from before the record count as DEM), when its values break the
+// scene rules (output::validate_checkpoint), or when a run of another scene wrote it (name or
+// content differ; both are named) unless allow_other_scene, which says so on stderr instead.
+void restart_from(const std::string& checkpoint, SimulationPlan& plan,
+                  bool allow_other_scene = false);
+// The meta values a run of the plan records in its checkpoints: simulator and scene.
+std::map<std::string, std::string> checkpoint_values(const SimulationPlan& plan);
 
 // The plan's simulator on `context`, its clock at the plan's step and time. A restart does not
 // evaluate forces before the first step: the checkpoint holds them.

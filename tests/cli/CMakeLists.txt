@@ -123,6 +123,25 @@ add_test(NAME cli.run_restart_refuses_another_simulators_checkpoint
 set_tests_properties(cli.run_restart_refuses_another_simulators_checkpoint PROPERTIES
   ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}")
 
+# A checkpoint restarts only the scene that wrote it, unless --allow-other-scene.
+add_test(NAME cli.run_restart_refuses_another_scenes_checkpoint
+         COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper>
+                 -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/small_scene.json
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/restart-other-scene
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/restart_other_scene.cmake)
+set_tests_properties(cli.run_restart_refuses_another_scenes_checkpoint PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}")
+
+# A run that goes non-finite, or whose checks find dt over a limit, exits non-zero with the
+# reason; no frame or checkpoint holds a non-finite value.
+add_test(NAME cli.run_guards_exit_non_zero_and_write_nothing_broken
+         COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper>
+                 -DSPH_SCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/small_sph_scene.json
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/guards
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_guards.cmake)
+set_tests_properties(cli.run_guards_exit_non_zero_and_write_nothing_broken PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}")
+
 # The LabSphere example (docs/labsphere.md) runs (its scene asks for the thesis program) and
 # reports the sinks' captured counts.
 add_test(NAME cli.run_labsphere_example
