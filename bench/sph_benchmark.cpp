@@ -157,6 +157,26 @@ void dam_break_readable(benchmark::State& state) {
     state.counters["neighbour_builds"] = double(simulator.neighbour_builds());
 }
 
+// The cost of the guards (docs/sph.md, "Guards"): the readable program with its "check" step
+// (arg check = 1: a non-finite flag every step, a 4-byte read back; the measuring pass every
+// 10 steps) against the same program without it (check = 0). Their ratio of ms per step,
+// within one run, bounds what the per-step flag costs (it includes the measuring checks).
+void dam_break_readable_guard(benchmark::State& state) {
+    ComputeContext context({.device = "", .profiling = true});
+    DataSets sets;
+    const auto n = build_dam_break(sets.add("dam break"), dam_break_spec(int(state.range(0))));
+    SphSimulator simulator(context, std::move(sets));
+    if (state.range(1) == 0) {
+        auto steps = SphSimulator::readable_program();
+        steps.erase(std::find(steps.begin(), steps.end(), "check"));
+        simulator.control_sequence().program(steps);
+    }
+    bench::warm_up(simulator, context);
+    const double cpu_start = cpu_seconds();
+    const std::uint64_t steps = bench::timed_steps(state, simulator, context, kStepsPerIteration);
+    report(state, context, steps, n, cpu_seconds() - cpu_start);
+}
+
 // Column sides of 20, 32 and 50 spacings: 16 000, 65 536 and 250 000 particles.
 void sizes(benchmark::internal::Benchmark* b) {
     for (const int cells : {20, 32, 50})
@@ -185,6 +205,12 @@ void fast_variants(benchmark::internal::Benchmark* b) {
 BENCHMARK(dam_break_fast)->Apply(fast_sizes);
 BENCHMARK(dam_break_fast)->Name("dam_break_fast_variants")->Apply(fast_variants);
 BENCHMARK(dam_break_readable)->Apply(sizes);
+BENCHMARK(dam_break_readable_guard)
+    ->ArgsProduct({{20, 32}, {0, 1}})
+    ->ArgNames({"side", "check"})
+    ->Iterations(kIterations)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace viper::sph
