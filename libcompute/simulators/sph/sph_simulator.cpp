@@ -315,7 +315,16 @@ void SphSimulator::fast_step() {
             advance_clock(static_cast<double>(b.parameters.dt));
             leave_fast_program();
             const auto status = run_check(false);
-            report_non_finite(status[0] != kNoFailure ? status[0] : 0);
+            if (status[0] != kNoFailure)
+                report_non_finite(status[0]);
+            // The state after this step is finite, but the fast step's flag also covers the
+            // next half kick and drift, which it has already computed (no particle ids there).
+            throw Error("SPH: " + std::to_string(broken) + " cluster(s) of group '" +
+                        options_.fluid +
+                        "' turn non-finite in the half kick and drift that follow step " +
+                        std::to_string(steps()) + " (t = " + std::to_string(time()) +
+                        " s); the time step " + std::to_string(b.parameters.dt) +
+                        " s may be too large for the fluid's stiffness (docs/sph.md, time step)");
         }
     }
     advance_clock(static_cast<double>(b.parameters.dt));
