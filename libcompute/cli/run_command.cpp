@@ -120,9 +120,10 @@ RunOutputs choose_outputs(const RunOptions& options, const scene::Scene& scene,
                         "are those of DEM spheres)");
         const auto directory =
             options.out.value_or(scene_output ? scene_output->directory : "output");
-        outputs.writer = output::make_writer(
-            format, directory, scene.name,
-            {.group = group, .binary = scene_output ? scene_output->binary : true});
+        outputs.writer = output::make_writer(format, directory, scene.name,
+                                             {.group = group,
+                                              .binary = scene_output ? scene_output->binary : true,
+                                              .species = scene::frame_species(scene)});
     }
     outputs.checkpoint_path = options.checkpoint;
     outputs.checkpoint_every = options.checkpoint_every;

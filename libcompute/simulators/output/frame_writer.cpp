@@ -75,9 +75,13 @@ class SeriesWriter final : public FrameWriter {
             case Format::LammpsDump:
                 write_lammps_dump(path, data_set, spheres, frame);
                 break;
-            case Format::ExtendedXyz:
-                write_extended_xyz(path, data_set, spheres, frame);
+            case Format::ExtendedXyz: {
+                const auto species = options_.species.find(data_set.name());
+                write_extended_xyz(path, data_set, spheres, frame,
+                                   species == options_.species.end() ? std::vector<std::string>{}
+                                                                     : species->second);
                 break;
+            }
             case Format::Csv:
                 write_csv(path, spheres);
                 break;

@@ -7,16 +7,19 @@
 //           point data (radius, velocity, angular_velocity, material, mass, force, …); field
 //           data TimeValue and Step.
 //   lammps  LAMMPS text dump: ITEM: TIMESTEP / NUMBER OF ATOMS / BOX BOUNDS ff ff ff /
-//           ATOMS id type x y z vx vy vz radius omegax omegay omegaz (OVITO, LAMMPS tools);
-//           id = index + 1, type = material + 1.
+//           ATOMS id type x y z vx vy vz radius omegax omegay omegaz diameter mass (OVITO,
+//           LAMMPS tools, the columns of granular dumps); id = index + 1, type = material + 1.
 //   xyz     extended XYZ (OVITO, ASE): Lattice, Origin, Properties=species:S:1:pos:R:3:
 //           velo:R:3:radius:R:1:angular_velocity:R:3:mass:R:1:material:I:1, Time, Step,
-//           pbc="F F F". species is the chemical symbol of atomic number material + 1 (H, He,
-//           Li, …) because ASE accepts only element names; the material column has the index.
+//           pbc="F F F". species is the label chosen for the sphere's material
+//           (WriterOptions::species: in viper run the material's name, or the symbol the scene's
+//           run.output.species gives it, since ASE reads only chemical symbols), else the
+//           chemical symbol of atomic number material + 1 (H, He, Li, …); material has the index.
 //   csv     a header row, then one row per sphere: id (the index, from 0), x, y, z, then every
 //           other attribute (vectors as name_x, name_y, name_z[, name_w]).
-// Positions are the exact centres position + position_low in double (dem::centre); all numbers
-// are written in the shortest form that reads back to the same float or double.
+// docs/output-formats.md lists every column. Positions are the exact centres position +
+// position_low in double (dem::centre); all numbers, the times of TimeValue and the .pvd
+// included, are written in the shortest form that reads back to the same float or double.
 //
 // Every file is written to a temporary file and renamed over the target, so a crash or a full
 // disk never leaves a torn frame and never destroys an earlier one. Writers read the data set
@@ -27,6 +30,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -51,6 +55,9 @@ struct FrameInfo {
 struct WriterOptions {
     std::string group = "spheres";  // the sphere ObjectGroup to write
     bool binary = true;             // vtp: appended raw binary (false: ASCII)
+    // xyz: per data set name, the species of each material index (scene::frame_species gives
+    // the scene's choice); a material without one gets the element of atomic number index + 1.
+    std::map<std::string, std::vector<std::string>, std::less<>> species = {};
 };
 
 // ---- one file per call ----
@@ -58,8 +65,10 @@ void write_vtp(const std::filesystem::path& path, const ObjectGroup& spheres,
                const FrameInfo& frame, bool binary = true);
 void write_lammps_dump(const std::filesystem::path& path, const DataSet& data_set,
                        const ObjectGroup& spheres, const FrameInfo& frame);
+// `species[m]`: the species of material m (docs/output-formats.md).
 void write_extended_xyz(const std::filesystem::path& path, const DataSet& data_set,
-                        const ObjectGroup& spheres, const FrameInfo& frame);
+                        const ObjectGroup& spheres, const FrameInfo& frame,
+                        const std::vector<std::string>& species = {});
 void write_csv(const std::filesystem::path& path, const ObjectGroup& spheres);
 
 // One frame listed in a .pvd collection; `file` relative to the .pvd's folder.

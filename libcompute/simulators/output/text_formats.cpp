@@ -43,7 +43,26 @@ struct DemColumns {
     std::uint32_t material_of(std::size_t i) const {
         return material ? detail::component<std::uint32_t>(*material, i, 0) : 0;
     }
+    float mass_of(std::size_t i) const {
+        return mass ? detail::component<float>(*mass, i, 0) : 0.f;
+    }
 };
+
+// The species of material `index`: its entry of `species` made a single token (whitespace and
+// quotes would split the column), else the chemical symbol of atomic number index + 1.
+std::string species_label(const std::vector<std::string>& species, std::size_t index) {
+    if (index < species.size() && !species[index].empty()) {
+        std::string label = species[index];
+        for (char& c : label) {
+            const auto u = static_cast<unsigned char>(c);
+            if (u <= ' ' || c == '"' || c == '\'' || c == '\\' || u == 127) {
+                c = '_';
+            }
+        }
+        return label;
+    }
+    return index < kElements.size() ? std::string(kElements[index]) : "X";
+}
 
 void append_vector(std::string& out, const Attribute& attribute, std::size_t i) {
     for (std::size_t c = 0; c < 3; ++c) {
@@ -79,7 +98,7 @@ void write_lammps_dump(const std::filesystem::path& path, const DataSet& data_se
         append_number(out, box.max[c]);
         out += '\n';
     }
-    out += "ITEM: ATOMS id type x y z vx vy vz radius omegax omegay omegaz\n";
+    out += "ITEM: ATOMS id type x y z vx vy vz radius omegax omegay omegaz diameter mass\n";
     for (std::size_t i = 0; i < centre.size(); ++i) {
         append_number(out, i + 1);
         out += ' ';
@@ -87,15 +106,21 @@ void write_lammps_dump(const std::filesystem::path& path, const DataSet& data_se
         append_centre(out, centre[i]);
         append_vector(out, columns.velocity, i);
         out += ' ';
-        append_number(out, detail::component<float>(columns.radius, i, 0));
+        const float radius = detail::component<float>(columns.radius, i, 0);
+        append_number(out, radius);
         append_vector(out, columns.angular_velocity, i);
+        out += ' ';
+        append_number(out, 2 * radius);  // exact: doubling a float only changes its exponent
+        out += ' ';
+        append_number(out, columns.mass_of(i));
         out += '\n';
     }
     write_file_atomically(path, out);
 }
 
 void write_extended_xyz(const std::filesystem::path& path, const DataSet& data_set,
-                        const ObjectGroup& spheres, const FrameInfo& frame) {
+                        const ObjectGroup& spheres, const FrameInfo& frame,
+                        const std::vector<std::string>& species) {
     const DemColumns columns(spheres);
     const std::vector<Double3> centre = detail::centres(spheres);
     const detail::Box box = detail::frame_box(data_set, spheres, centre);
@@ -125,16 +150,20 @@ void write_extended_xyz(const std::filesystem::path& path, const DataSet& data_s
     out += " Step=";
     append_number(out, frame.step);
     out += " pbc=\"F F F\"\n";
+    std::vector<std::string> labels;  // per material index
+    for (std::size_t m = 0; m < data_set.materials().size(); ++m) {
+        labels.push_back(species_label(species, m));
+    }
     for (std::size_t i = 0; i < centre.size(); ++i) {
         const std::uint32_t material = columns.material_of(i);
-        out += material < kElements.size() ? kElements[material] : "X";
+        out += material < labels.size() ? labels[material] : species_label(species, material);
         append_centre(out, centre[i]);
         append_vector(out, columns.velocity, i);
         out += ' ';
         append_number(out, detail::component<float>(columns.radius, i, 0));
         append_vector(out, columns.angular_velocity, i);
         out += ' ';
-        append_number(out, columns.mass ? detail::component<float>(*columns.mass, i, 0) : 0.f);
+        append_number(out, columns.mass_of(i));
         out += ' ';
         append_number(out, material);
         out += '\n';

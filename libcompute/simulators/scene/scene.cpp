@@ -41,6 +41,7 @@ class Builder {
     DataSet build_data_set(const JsonNode& node, dem::SceneDataSet& state);
     void read_run(const JsonNode& node);
     void read_broadphase(const JsonNode& node, BroadphaseChoice& choice);
+    std::map<std::string, std::string, std::less<>> read_species(const JsonNode& node) const;
 
     const std::string& source_;
     Scene& scene_;
@@ -130,6 +131,41 @@ void Builder::read_broadphase(const JsonNode& node, BroadphaseChoice& choice) {
     }
 }
 
+// "run.output.species": {"glass": "Si", …}; every key a material of some data set, every label
+// one token (it is a column of the extended XYZ rows).
+std::map<std::string, std::string, std::less<>> Builder::read_species(const JsonNode& node) const {
+    if (!node.is_object()) {
+        node.fail("expected an object {\"material name\": \"species\", …}, got " + node.describe());
+    }
+    std::vector<std::string> known;
+    for (const auto& [data_set, names] : scene_.material_names) {
+        for (const std::string& name : names) {
+            if (std::find(known.begin(), known.end(), name) == known.end()) {
+                known.push_back(name);
+            }
+        }
+    }
+    std::map<std::string, std::string, std::less<>> species;
+    for (const auto& [material, value] : node.json().items()) {
+        const JsonNode label_node = node.at(material);
+        if (std::find(known.begin(), known.end(), material) == known.end()) {
+            label_node.fail("unknown material '" + material + "' (known materials: " + join(known) +
+                            ")");
+        }
+        const std::string label = label_node.string();
+        const bool token = !label.empty() && std::none_of(label.begin(), label.end(), [](char c) {
+            const auto u = static_cast<unsigned char>(c);
+            return u <= ' ' || u == 127 || c == '"' || c == '\'' || c == '\\';
+        });
+        if (!token) {
+            label_node.fail("a species must be one word without quotes (such as \"Si\"), got " +
+                            label_node.describe());
+        }
+        species.emplace(material, label);
+    }
+    return species;
+}
+
 void Builder::read_run(const JsonNode& node) {
     node.check_keys({"steps", "output", "checkpoint", "broadphase", "program"}, "run");
     RunSettings& run = scene_.run;
@@ -151,7 +187,7 @@ void Builder::read_run(const JsonNode& node) {
         }
     }
     if (const auto output = node.find("output")) {
-        output->check_keys({"format", "every", "directory", "binary"}, "run.output");
+        output->check_keys({"format", "every", "directory", "binary", "species"}, "run.output");
         OutputSettings settings;
         if (const auto format = output->find("format")) {
             settings.format = format->string();
@@ -161,6 +197,9 @@ void Builder::read_run(const JsonNode& node) {
         settings.directory = output->string("directory", settings.directory);
         if (const auto binary = output->find("binary")) {
             settings.binary = binary->boolean();
+        }
+        if (const auto species = output->find("species")) {
+            settings.species = read_species(*species);
         }
         run.output = settings;
     }
@@ -263,6 +302,20 @@ std::uint32_t Scene::material_index(std::string_view data_set, std::string_view 
                     "' (known materials: " + join(set->second) + ")");
     }
     return static_cast<std::uint32_t>(found - set->second.begin());
+}
+
+std::map<std::string, std::vector<std::string>, std::less<>> frame_species(const Scene& scene) {
+    const std::map<std::string, std::string, std::less<>> none;
+    const auto& chosen = scene.run.output ? scene.run.output->species : none;
+    std::map<std::string, std::vector<std::string>, std::less<>> species;
+    for (const auto& [data_set, names] : scene.material_names) {
+        std::vector<std::string>& labels = species[data_set];
+        for (const std::string& name : names) {
+            const auto found = chosen.find(name);
+            labels.push_back(found != chosen.end() ? found->second : name);
+        }
+    }
+    return species;
 }
 
 std::string summary(const Scene& scene) {

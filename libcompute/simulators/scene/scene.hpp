@@ -54,6 +54,9 @@ struct OutputSettings {
     std::uint64_t every = 0;     // write a frame every n steps (0: never)
     std::string directory = "output";
     bool binary = true;  // vtp only: appended raw binary (else ASCII)
+    // xyz only: material name → species label (a chemical symbol for ASE); the others are
+    // labelled with their name.
+    std::map<std::string, std::string, std::less<>> species;
 };
 struct CheckpointSettings {
     std::uint64_t every = 0;  // steps between checkpoints (0: only when asked)
@@ -88,6 +91,10 @@ struct Scene {
     // Index of a material of a data set by name; Error listing the known ones.
     std::uint32_t material_index(std::string_view data_set, std::string_view material) const;
 };
+
+// The species of the extended XYZ frames (output::WriterOptions::species): per data set, per
+// material index, run.output.species's label for the material, else its name.
+std::map<std::string, std::vector<std::string>, std::less<>> frame_species(const Scene& scene);
 
 // A few lines for a log: the scene, each data set with its groups and materials, each
 // generator's report, then the warnings.

@@ -5,7 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <map>
 
 #include "libcompute/runtime/error.hpp"
@@ -228,6 +230,31 @@ TEST(Pvd, ListsEveryFrameAndSurvivesARestart) {
     EXPECT_EQ(entries[3].time, 0.03);
 }
 
+TEST(Vtp, TimesAreWrittenInDoubleToTheLastDigit) {
+    TemporaryDirectory dir("vtp_time");
+    const DataSet set = test::make_spheres();
+    // 0.1 + 0.2 = 0.30000000000000004 needs all 17 digits: float32 would give 0.3 and a
+    // fixed %.8g 0.30000000. 100 steps of a float dt of 1e-4 accumulate to 0.009999999747378752.
+    const double times[] = {0.1 + 0.2, 100 * static_cast<double>(1e-4f)};
+    auto writer = make_writer(Format::Vtp, dir.path(), "t", {.binary = false});
+    writer->write(set, {1, times[0]});
+    writer->write(set, {2, times[1]});
+    const std::string first = read_text(dir / "t_00000001.vtp");
+    EXPECT_THAT(first, HasSubstr("Name=\"TimeValue\" NumberOfTuples=\"1\" "
+                                 "format=\"ascii\">0.30000000000000004<"));
+    EXPECT_EQ(parse_number<double>(ascii_array(first, "TimeValue").at(0)), times[0]);
+    EXPECT_EQ(
+        parse_number<double>(ascii_array(read_text(dir / "t_00000002.vtp"), "TimeValue").at(0)),
+        times[1]);
+    const std::string pvd = read_text(dir / "t.pvd");
+    EXPECT_THAT(pvd, HasSubstr("<DataSet timestep=\"0.30000000000000004\""));
+    EXPECT_THAT(pvd, HasSubstr("<DataSet timestep=\"0.009999999747378752\""));
+    const auto entries = read_pvd(dir / "t.pvd");
+    ASSERT_EQ(entries.size(), 2u);
+    EXPECT_EQ(entries[0].time, times[1]);  // sorted by time
+    EXPECT_EQ(entries[1].time, times[0]);
+}
+
 TEST(FrameWriter, NamesFilesBySceneAndZeroPaddedStep) {
     TemporaryDirectory dir("names");
     auto writer = make_writer(Format::Csv, dir / "nested/deeper", "my scene/1");
@@ -281,10 +308,11 @@ TEST(LammpsDump, HasTheItemsOvitoReads) {
     EXPECT_EQ(lines[5], "-1 2000");  // the domain
     EXPECT_EQ(lines[6], "-2 3000");
     EXPECT_EQ(lines[7], "-3 4000");
-    EXPECT_EQ(lines[8], "ITEM: ATOMS id type x y z vx vy vz radius omegax omegay omegaz");
+    EXPECT_EQ(lines[8],
+              "ITEM: ATOMS id type x y z vx vy vz radius omegax omegay omegaz diameter mass");
     for (std::size_t i = 0; i < 3; ++i) {
         const auto row = words(lines[9 + i]);
-        ASSERT_EQ(row.size(), 12u);
+        ASSERT_EQ(row.size(), 14u);
         EXPECT_EQ(parse_number<int>(row[0]), static_cast<int>(i + 1));
         EXPECT_EQ(parse_number<int>(row[1]), static_cast<int>(i % 2 + 1));
         const auto centre = dem::centre(spheres, i);
@@ -297,6 +325,9 @@ TEST(LammpsDump, HasTheItemsOvitoReads) {
         EXPECT_EQ(parse_number<float>(row[7]), v.z);
         EXPECT_EQ(parse_number<float>(row[8]), spheres.attribute("radius").at<float>(i));
         EXPECT_EQ(parse_number<float>(row[11]), static_cast<float>(3.5 + static_cast<double>(i)));
+        // The granular columns: diameter = 2 radius exactly (a power of two), the stored mass.
+        EXPECT_EQ(parse_number<float>(row[12]), 2 * spheres.attribute("radius").at<float>(i));
+        EXPECT_EQ(parse_number<float>(row[13]), spheres.attribute("mass").at<float>(i));
     }
 }
 
@@ -340,6 +371,149 @@ TEST(ExtendedXyz, HasLatticePropertiesAndTime) {
         EXPECT_EQ(parse_number<float>(row[11]), spheres.attribute("mass").at<float>(i));
         EXPECT_EQ(parse_number<int>(row[12]), static_cast<int>(i % 2));
     }
+}
+
+// The key=value pairs of an extended XYZ comment line ("…" values unquoted, a bare key → "").
+std::map<std::string, std::string> xyz_comment_pairs(const std::string& line) {
+    std::map<std::string, std::string> pairs;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        if (line[i] == ' ') {
+            ++i;
+            continue;
+        }
+        const std::size_t key_end = line.find_first_of("= ", i);
+        const std::string key = line.substr(i, key_end - i);
+        if (key_end == std::string::npos || line[key_end] == ' ') {
+            pairs[key] = "";
+            i = key_end;
+            continue;
+        }
+        std::size_t value_begin = key_end + 1;
+        std::size_t value_end;
+        if (line[value_begin] == '"') {
+            ++value_begin;
+            value_end = line.find('"', value_begin);
+            EXPECT_NE(value_end, std::string::npos) << "unterminated quote after " << key;
+            i = value_end == std::string::npos ? line.size() : value_end + 1;
+        } else {
+            value_end = line.find(' ', value_begin);
+            i = value_end;
+        }
+        pairs[key] = line.substr(value_begin, value_end - value_begin);
+    }
+    return pairs;
+}
+
+TEST(ExtendedXyz, TheCommentLineIsValidExtendedXyz) {
+    TemporaryDirectory dir("xyz_comment");
+    const DataSet set = test::make_spheres();
+    const double time = 0.1 + 0.2;  // needs 17 digits
+    write_extended_xyz(dir / "c.xyz", set, set.group("spheres"), {7, time});
+    const auto lines = test::split(read_text(dir / "c.xyz"), '\n');
+    const auto pairs = xyz_comment_pairs(lines.at(1));
+    std::vector<std::string> keys;
+    for (const auto& [key, value] : pairs) {
+        keys.push_back(key);
+    }
+    EXPECT_THAT(keys, ElementsAre("Lattice", "Origin", "Properties", "Step", "Time", "pbc"));
+    // The lattice is the domain [-1, 2000] × [-2, 3000] × [-3, 4000]: a diagonal cell.
+    EXPECT_THAT(words(pairs.at("Lattice")),
+                ElementsAre("2001", "0", "0", "0", "3002", "0", "0", "0", "4003"));
+    EXPECT_THAT(words(pairs.at("Origin")), ElementsAre("-1", "-2", "-3"));
+    EXPECT_EQ(pairs.at("pbc"), "F F F");
+    EXPECT_EQ(parse_number<double>(pairs.at("Time")), time);
+    EXPECT_EQ(pairs.at("Step"), "7");
+    // name:type:count triples whose counts add up to the columns of every row.
+    const auto properties = test::split(pairs.at("Properties"), ':');
+    ASSERT_EQ(properties.size() % 3, 0u);
+    std::size_t columns = 0;
+    for (std::size_t k = 0; k < properties.size(); k += 3) {
+        EXPECT_THAT(std::string("SRIL"), HasSubstr(properties[k + 1])) << properties[k];
+        columns += parse_number<std::size_t>(properties[k + 2]);
+    }
+    EXPECT_EQ(properties[0], "species");
+    EXPECT_EQ(properties[3], "pos");
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(words(lines.at(2 + i)).size(), columns);
+    }
+}
+
+TEST(ExtendedXyz, EachMaterialGetsItsChosenSpecies) {
+    TemporaryDirectory dir("xyz_species");
+    const DataSet set = test::make_spheres();  // materials 0, 1, 0 on spheres 0, 1, 2
+    // The labels of data set "pour"; whitespace would split the column, so it becomes '_'.
+    auto writer = make_writer(Format::ExtendedXyz, dir.path(), "pour",
+                              {.species = {{"pour", {"glass", "wet sand"}}}});
+    const auto lines = test::split(read_text(writer->write(set, {})), '\n');
+    EXPECT_EQ(words(lines.at(2)).at(0), "glass");
+    EXPECT_EQ(words(lines.at(3)).at(0), "wet_sand");
+    EXPECT_EQ(words(lines.at(4)).at(0), "glass");
+    // A data set without labels keeps the element symbols of atomic number material + 1.
+    auto other = make_writer(Format::ExtendedXyz, dir / "other", "pour",
+                             {.species = {{"another set", {"Si", "Fe"}}}});
+    const auto fallback = test::split(read_text(other->write(set, {})), '\n');
+    EXPECT_EQ(words(fallback.at(2)).at(0), "H");
+    EXPECT_EQ(words(fallback.at(3)).at(0), "He");
+}
+
+// A Python interpreter that can import ASE (Debian: python3-ase), or empty.
+std::string python_with_ase() {
+    for (const char* python : {"/usr/bin/python3", "python3"}) {
+        const std::string command = std::string(python) + " -c 'import ase.io' >/dev/null 2>&1";
+        if (std::system(command.c_str()) == 0) {
+            return python;
+        }
+    }
+    return {};
+}
+
+TEST(ExtendedXyz, AseReadsSpeciesPositionsAndMasses) {
+    const std::string python = python_with_ase();
+    if (python.empty()) {
+        GTEST_SKIP() << "needs python3 with ASE (apt-get install python3-ase)";
+    }
+    TemporaryDirectory dir("xyz_ase");
+    const DataSet set = test::make_spheres();
+    const ObjectGroup& spheres = set.group("spheres");
+    const auto frame =
+        make_writer(Format::ExtendedXyz, dir.path(), "pour", {.species = {{"pour", {"Si", "Fe"}}}})
+            ->write(set, {5, 0.1 + 0.2});
+    {
+        std::ofstream script(dir / "read.py");
+        script << "import sys, ase.io\n"
+                  "a = ase.io.read(sys.argv[1], format='extxyz')\n"
+                  "print(' '.join(a.get_chemical_symbols()))\n"
+                  "for p in a.get_positions(): print(' '.join(repr(float(x)) for x in p))\n"
+                  "print(' '.join(repr(float(m)) for m in a.arrays['mass']))\n"
+                  "print(repr(float(a.info['Time'])))\n"
+                  "print(' '.join(repr(float(x)) for x in a.cell.lengths()))\n"
+                  "print(' '.join(str(b) for b in a.pbc))\n";
+    }
+    const std::string command = python + " " + (dir / "read.py").string() + " " + frame.string() +
+                                " > " + (dir / "out.txt").string() + " 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << read_text(dir / "out.txt");
+    const auto lines = test::split(read_text(dir / "out.txt"), '\n');
+    ASSERT_EQ(lines.size(), 8u) << read_text(dir / "out.txt");
+    EXPECT_EQ(lines[0], "Si Fe Si");
+    for (std::size_t i = 0; i < 3; ++i) {
+        // Python's float() reads the shortest round-trip digits back to the same double.
+        const auto position = words(lines[1 + i]);
+        const auto centre = dem::centre(spheres, i);
+        for (std::size_t c = 0; c < 3; ++c) {
+            EXPECT_EQ(parse_number<double>(position.at(c)), centre[c]) << i << "," << c;
+        }
+    }
+    const auto masses = words(lines[4]);
+    ASSERT_EQ(masses.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+        // Written as the float's shortest digits, read as a double: exact once rounded to float.
+        EXPECT_EQ(static_cast<float>(parse_number<double>(masses[i])),
+                  spheres.attribute("mass").at<float>(i));
+    }
+    EXPECT_EQ(parse_number<double>(lines[5]), 0.1 + 0.2);
+    EXPECT_THAT(words(lines[6]), ElementsAre("2001.0", "3002.0", "4003.0"));
+    EXPECT_EQ(lines[7], "False False False");
 }
 
 // ---- CSV ----
