@@ -16,6 +16,7 @@
 
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
+#include "libcompute/simulators/dem/from_file_generator.hpp"
 #include "libcompute/simulators/labsphere/labsphere_scene.hpp"
 #include "libcompute/simulators/scene/contact_estimates.hpp"
 
@@ -501,6 +502,17 @@ const Generator kGenerators[] = {
      .keys = {"position", "radius", "orientation", "material"},
      .place = place_single},
     {.type = "list", .keys = {"spheres"}, .place = place_list},
+    {.type = "from_file",
+     .keys = kFromFileKeys,
+     .place =
+         [](const GeneratorInput& in, scene::GeneratorReport& report) {
+             return spheres_from_file(
+                 in.group, in.generator, in.state.domain, in.defaults.radius, in.radius_random,
+                 [&in](const Double3& centre, double radius) {
+                     return generated_sphere(in, centre, radius);
+                 },
+                 report);
+         }},
 };
 
 // The generator `type_node` names; else an error listing the valid types.

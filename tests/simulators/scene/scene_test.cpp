@@ -439,7 +439,7 @@ std::vector<BadScene> bad_scenes() {
          "scene.json: datasets[0].groups[0].generator: missing required key 'count'"},
         {"unknown generator", group(R"({ "radius": 0.5, "generator": { "type": "poisson" } })"),
          "scene.json: datasets[0].groups[0].generator.type: unknown generator type 'poisson' "
-         "(valid: cubic_lattice, hexagonal_close_packing, random_fill, single, list)"},
+         "(valid: cubic_lattice, hexagonal_close_packing, random_fill, single, list, from_file)"},
         {"spacing too small",
          group(R"({ "radius": 0.5, "generator": { "type": "cubic_lattice", "spacing": 0.9 } })"),
          "scene.json: datasets[0].groups[0].generator.spacing: must be >= 1 (2 × the largest "
