@@ -113,12 +113,11 @@ class Lines {
         }
         return *line;
     }
-    // The next line that is not blank (after `strip`), or nullopt.
-    template <class Strip>
-    std::optional<std::string_view> next_content(Strip&& strip) {
+    // The next line that is not blank, or nullopt.
+    std::optional<std::string_view> next_content() {
         while (const auto line = next()) {
-            if (!trim(strip(*line)).empty()) {
-                return strip(*line);
+            if (!trim(*line).empty()) {
+                return line;
             }
         }
         return std::nullopt;
@@ -128,7 +127,6 @@ class Lines {
     [[noreturn]] void fail_at(std::size_t line, const std::string& message) const {
         throw Error(std::string(source_) + ":" + std::to_string(line) + ": " + message);
     }
-    const std::string_view& source() const { return source_; }
 
   private:
     std::string_view text_;
@@ -211,7 +209,7 @@ std::string column_name(std::size_t index, std::string_view name) {
     return "column " + std::to_string(index + 1) + " (" + std::string(name) + ")";
 }
 
-// Where the wanted quantities are among a row's columns (npos: absent).
+// Where the wanted quantities are among a row's columns (kAbsent: not in the file).
 constexpr std::size_t kAbsent = std::numeric_limits<std::size_t>::max();
 struct ColumnMap {
     std::array<std::size_t, 3> position{kAbsent, kAbsent, kAbsent};
@@ -245,17 +243,6 @@ void read_row(const Lines& lines, const std::vector<std::string_view>& values,
     if (present(map.angular_velocity)) {
         file.angular_velocities.push_back(vector(map.angular_velocity));
     }
-}
-
-// The first column among `names` that `find` knows; kAbsent when none.
-template <class Find>
-std::size_t first_of(std::initializer_list<std::string_view> candidates, Find&& find) {
-    for (const std::string_view name : candidates) {
-        if (const std::size_t at = find(name); at != kAbsent) {
-            return at;
-        }
-    }
-    return kAbsent;
 }
 
 // Column indices of named columns, with aliases for each quantity (x or xu …). Every vector
@@ -302,9 +289,9 @@ ColumnMap map_named_columns(const Lines& lines, const std::vector<std::string>& 
     map.position = vector(position_names, true, "position");
     map.velocity = vector(velocity_names, false, "velocity");
     map.angular_velocity = vector(spin_names, false, "angular velocity");
-    map.radius = first_of({"radius"}, find);
+    map.radius = find("radius");
     if (map.radius == kAbsent) {
-        map.radius = first_of({"diameter"}, find);
+        map.radius = find("diameter");
         map.radius_is_diameter = map.radius != kAbsent;
     }
     return map;
@@ -323,7 +310,7 @@ ParticleFile parse_lammps_dump(std::string_view text, std::string_view source) {
     std::optional<std::string> count_token;  // checked once the columns are known
     std::size_t count_line = 0;
     std::optional<DumpBox> box;
-    const auto first = lines.next_content([](std::string_view l) { return l; });
+    const auto first = lines.next_content();
     if (!first || trim(*first).rfind("ITEM:", 0) != 0) {
         lines.fail("a LAMMPS dump starts with 'ITEM: TIMESTEP' (or another ITEM: line)");
     }
@@ -455,6 +442,8 @@ std::string xyz_properties(const Lines& lines, std::string_view comment) {
     return properties;
 }
 
+constexpr std::size_t kMaxXyzColumns = 10'000;
+
 struct XyzColumn {
     std::string name;
     char type;
@@ -474,8 +463,9 @@ std::vector<XyzColumn> xyz_columns(const Lines& lines, const std::string& proper
                    ": expected name:type:count triples (such as species:S:1:pos:R:3)");
     }
     std::vector<XyzColumn> columns;
+    std::size_t total = 0;
     for (std::size_t i = 0; i < parts.size(); i += 3) {
-        const std::string field = "Properties '" + std::string(parts[i]) + "'";
+        const std::string field = "Properties " + shown(parts[i]);
         if (parts[i].empty()) {
             lines.fail("Properties: an empty property name");
         }
@@ -484,6 +474,11 @@ std::vector<XyzColumn> xyz_columns(const Lines& lines, const std::string& proper
             lines.fail(field + ": type " + shown(parts[i + 1]) + " is not one of S, R, I, L");
         }
         const auto count = static_cast<std::size_t>(integer(lines, parts[i + 2], field, 1, 1000));
+        // Each column gets a name below: a hostile line must not multiply into millions.
+        total += count;
+        if (total > kMaxXyzColumns) {
+            lines.fail("Properties: more than " + std::to_string(kMaxXyzColumns) + " columns");
+        }
         columns.push_back({lower(parts[i]), parts[i + 1][0], count});
     }
     return columns;
@@ -576,7 +571,7 @@ std::vector<std::string_view> split_fields(std::string_view line) {
 
 ParticleFile parse_csv(std::string_view text, std::string_view source) {
     Lines lines(text, source);
-    const auto header = lines.next_content([](std::string_view l) { return l; });
+    const auto header = lines.next_content();
     if (!header) {
         lines.fail_at(1, "empty file: a CSV file needs a header row (x,y,z,radius,…)");
     }

@@ -301,6 +301,11 @@ TEST(ExtendedXyz, BrokenFramesNameTheLineAndProperty) {
               "c.xyz:2: Properties 'pos': type 'X' is not one of S, R, I, L");
     EXPECT_EQ(error("1\nProperties=species:S:1:pos:R:2\nH 0 0\n"),
               "c.xyz:2: Properties 'pos' (positions): expected type R and 3 columns");
+    std::string many = "1\nProperties=pos:R:3";
+    for (int i = 0; i < 10; ++i) {
+        many += ":p" + std::to_string(i) + ":R:1000";
+    }
+    EXPECT_EQ(error(many + "\n"), "c.xyz:2: Properties: more than 10000 columns");
     EXPECT_EQ(error("1\nLattice=\"1 0 0 Properties=species:S:1:pos:R:3\nH 0 0 0\n"),
               "c.xyz:2: comment line: the value of 'Lattice' has no closing \"");
     EXPECT_EQ(error("two\n\nH 0 0 0\n"), "c.xyz:1: the atom count: 'two' is not an integer");
