@@ -832,13 +832,19 @@ ParticleFile read_particle_file(const std::filesystem::path& path,
                                 std::optional<ParticleFileFormat> format) {
     const ParticleFileFormat chosen = format ? *format : particle_file_format_of(path);
     std::error_code error;
-    if (std::filesystem::is_directory(path, error)) {
-        throw Error(path.string() + ": is a directory, not a particle file");
+    const auto status = std::filesystem::status(path, error);
+    if (error) {
+        throw Error(path.string() + ": cannot open the particle file (" + error.message() + ")");
+    }
+    // Only regular files: /dev/zero or a pipe would be read without end.
+    if (!std::filesystem::is_regular_file(status)) {
+        throw Error(path.string() + ": is not a regular file (" +
+                    (std::filesystem::is_directory(status) ? "a directory" : "a device or pipe") +
+                    "), not a particle file");
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        throw Error(path.string() + ": cannot open the particle file (" +
-                    std::error_code(errno, std::generic_category()).message() + ")");
+        throw Error(path.string() + ": cannot open the particle file");
     }
     std::ostringstream content;
     content << in.rdbuf();

@@ -31,7 +31,7 @@ std::filesystem::path write_scene(const TemporaryDirectory& dir, const std::stri
     "domain": { "min": [-1, -2, -3], "max": [2000, 3000, 4000] },
     "groups": [ GROUP ] } ] })";
     text.replace(text.find("GROUP"), 5, group);
-    const auto path = dir / "scene.json";
+    auto path = dir / "scene.json";
     std::ofstream(path) << text;
     return path;
 }

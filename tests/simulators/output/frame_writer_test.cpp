@@ -413,6 +413,7 @@ TEST(ExtendedXyz, TheCommentLineIsValidExtendedXyz) {
     const auto lines = test::split(read_text(dir / "c.xyz"), '\n');
     const auto pairs = xyz_comment_pairs(lines.at(1));
     std::vector<std::string> keys;
+    keys.reserve(pairs.size());
     for (const auto& [key, value] : pairs) {
         keys.push_back(key);
     }

@@ -379,9 +379,14 @@ TEST(ParticleFiles, UnreadableFilesNameThePath) {
     EXPECT_THAT([&] { read_particle_file(dir / "missing.csv"); },
                 testing::ThrowsMessage<Error>(
                     HasSubstr((dir / "missing.csv").string() + ": cannot open the particle file")));
-    EXPECT_THAT([&] { read_particle_file(dir.path(), Format::Csv); },
+    EXPECT_THAT(
+        [&] { read_particle_file(dir.path(), Format::Csv); },
+        testing::ThrowsMessage<Error>(HasSubstr(
+            dir.path().string() + ": is not a regular file (a directory), not a particle file")));
+    // A device would be read without end.
+    EXPECT_THAT([] { read_particle_file("/dev/zero", Format::Csv); },
                 testing::ThrowsMessage<Error>(
-                    HasSubstr(dir.path().string() + ": is a directory, not a particle file")));
+                    "/dev/zero: is not a regular file (a device or pipe), not a particle file"));
 }
 
 }  // namespace
