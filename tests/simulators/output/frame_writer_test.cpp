@@ -458,19 +458,8 @@ TEST(ExtendedXyz, EachMaterialGetsItsChosenSpecies) {
     EXPECT_EQ(words(fallback.at(3)).at(0), "He");
 }
 
-// A Python interpreter that can import ASE (Debian: python3-ase), or empty.
-std::string python_with_ase() {
-    for (const char* python : {"/usr/bin/python3", "python3"}) {
-        const std::string command = std::string(python) + " -c 'import ase.io' >/dev/null 2>&1";
-        if (std::system(command.c_str()) == 0) {
-            return python;
-        }
-    }
-    return {};
-}
-
 TEST(ExtendedXyz, AseReadsSpeciesPositionsAndMasses) {
-    const std::string python = python_with_ase();
+    const std::string python = test::python_with_ase();
     if (python.empty()) {
         GTEST_SKIP() << "needs python3 with ASE (apt-get install python3-ase)";
     }

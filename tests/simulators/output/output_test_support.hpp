@@ -2,6 +2,7 @@
 #pragma once
 
 #include <charconv>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -69,6 +70,18 @@ T parse_number(const std::string& text) {
         throw std::runtime_error("not a number: '" + text + "'");
     }
     return value;
+}
+
+// A Python interpreter that can import ASE (Debian: python3-ase), or empty: the tests that read
+// or write files with ASE skip without one.
+inline std::string python_with_ase() {
+    for (const char* python : {"/usr/bin/python3", "python3"}) {
+        const std::string command = std::string(python) + " -c 'import ase.io' >/dev/null 2>&1";
+        if (std::system(command.c_str()) == 0) {
+            return python;
+        }
+    }
+    return {};
 }
 
 // Three spheres far from the origin (where float32 alone would lose digits) with distinct

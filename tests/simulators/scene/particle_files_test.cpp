@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "libcompute/runtime/error.hpp"
@@ -316,6 +317,33 @@ TEST(ExtendedXyz, BrokenFramesNameTheLineAndProperty) {
               "hold at most 1 rows of 4 values");
     EXPECT_EQ(error("2\n\nH 0 0 0                \n"),
               "c.xyz:4: unexpected end of file: 2 atoms declared on line 1, 1 rows found");
+}
+
+TEST(ExtendedXyz, WhatAseWritesIsRead) {
+    const std::string python = output::test::python_with_ase();
+    if (python.empty()) {
+        GTEST_SKIP() << "needs python3 with ASE (apt-get install python3-ase)";
+    }
+    TemporaryDirectory dir("particle_ase");
+    const std::string command =
+        python +
+        " -c \"import ase, ase.io, numpy as np\n"
+        "a = ase.Atoms('SiFe', positions=[[1/3, 2, 3], [4, 5, 6.125]], cell=[10, 10, 10])\n"
+        "a.new_array('radius', np.array([0.5, 0.25]))\n"
+        "a.new_array('vel', np.array([[0.1, 0.2, 0.3], [0, 0, -1/3]]))\n"
+        "ase.io.write('" +
+        (dir / "ase.xyz").string() + "', a, format='extxyz')\"";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    const ParticleFile file = read_particle_file(dir / "ase.xyz");
+    // ASE writes 8 decimals (%16.8f): values agree to half a unit of the 8th, 5e-9.
+    const double written = 5e-9;
+    ASSERT_EQ(file.positions.size(), 2u);
+    EXPECT_NEAR(file.positions[0][0], 1.0 / 3.0, written);
+    EXPECT_EQ(file.positions[1], (Double3{4, 5, 6.125}));  // exact in 8 decimals
+    EXPECT_THAT(file.radii, ElementsAre(0.5, 0.25));
+    ASSERT_EQ(file.velocities.size(), 2u);
+    EXPECT_NEAR(file.velocities[0][1], 0.2, written);
+    EXPECT_NEAR(file.velocities[1][2], -1.0 / 3.0, written);
 }
 
 // ---- CSV ----
