@@ -131,7 +131,7 @@ Velocities
 2 0 0 0 0 0 -1
 )";
 
-TEST(LammpsData, AtomsAndVelocitiesOfAtomStyleSphere) {
+TEST(ReadingLammpsData, AtomsAndVelocitiesOfAtomStyleSphere) {
     const ParticleFile file = parse_particle_file(kDataFile, "in.data", Format::LammpsData);
     // File order of the Atoms section; velocities matched by id.
     EXPECT_THAT(file.positions,
@@ -143,7 +143,7 @@ TEST(LammpsData, AtomsAndVelocitiesOfAtomStyleSphere) {
                 ElementsAre(Double3{4, 5, 6}, Double3{1, 2, 3}, Double3{0, 0, -1}));
 }
 
-TEST(LammpsData, WithoutVelocitiesTheyStayEmpty) {
+TEST(ReadingLammpsData, WithoutVelocitiesTheyStayEmpty) {
     std::string text = kDataFile;
     text.erase(text.find("Velocities"));
     const ParticleFile file = parse_particle_file(text, "in.data", Format::LammpsData);
@@ -158,7 +158,7 @@ std::string data_with(const std::string& from, const std::string& to) {
     return text;
 }
 
-TEST(LammpsData, BrokenFilesNameTheLineAndColumn) {
+TEST(ReadingLammpsData, BrokenFilesNameTheLineAndColumn) {
     const auto error = [](const std::string& text) {
         return error_of(text, "in.data", Format::LammpsData);
     };
@@ -186,7 +186,7 @@ TEST(LammpsData, BrokenFilesNameTheLineAndColumn) {
     EXPECT_EQ(error(""), "in.data:1: unexpected end of file: the title line is missing");
 }
 
-TEST(LammpsData, ADeclaredCountTheFileCannotHoldIsRefusedBeforeAllocating) {
+TEST(ReadingLammpsData, ADeclaredCountTheFileCannotHoldIsRefusedBeforeAllocating) {
     // 10⁸ atoms (the generators' limit) need at least 14 bytes each: far more than this file.
     EXPECT_EQ(error_of(data_with("3 atoms", "100000000 atoms"), "in.data", Format::LammpsData),
               "in.data:3: atoms: 100000000 particles declared, but the 239 bytes left in the "
@@ -200,7 +200,7 @@ TEST(LammpsData, ADeclaredCountTheFileCannotHoldIsRefusedBeforeAllocating) {
 
 // ---- LAMMPS dumps ----
 
-TEST(LammpsDump, NamedColumnsInAnyOrderWithDiameters) {
+TEST(ReadingLammpsDump, NamedColumnsInAnyOrderWithDiameters) {
     const std::string text =
         "ITEM: TIMESTEP\n500\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n"
         "0 10\n0 10\n0 10\n"
@@ -214,7 +214,7 @@ TEST(LammpsDump, NamedColumnsInAnyOrderWithDiameters) {
     EXPECT_THAT(file.angular_velocities, ElementsAre(Double3{4, 5, 6}, Double3{0, 0, 0}));
 }
 
-TEST(LammpsDump, ScaledCoordinatesUseTheBox) {
+TEST(ReadingLammpsDump, ScaledCoordinatesUseTheBox) {
     // Box [−2, 6] × [0, 4] × [10, 11]: x = lo + xs (hi − lo); every value exact in binary.
     const std::string text =
         "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp ff ff\n"
@@ -226,7 +226,7 @@ TEST(LammpsDump, ScaledCoordinatesUseTheBox) {
     EXPECT_THAT(file.velocities, IsEmpty());
 }
 
-TEST(LammpsDump, BrokenDumpsNameTheLineAndColumn) {
+TEST(ReadingLammpsDump, BrokenDumpsNameTheLineAndColumn) {
     const std::string head = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\n";
     const std::string box = "ITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n";
     const auto error = [](const std::string& text) {
@@ -263,7 +263,7 @@ TEST(LammpsDump, BrokenDumpsNameTheLineAndColumn) {
 
 // ---- extended XYZ ----
 
-TEST(ExtendedXyz, PropertiesNameTheColumns) {
+TEST(ReadingExtendedXyz, PropertiesNameTheColumns) {
     // As ASE writes it: vel (not velo), quoted values, a key without quotes, a flag.
     const std::string text =
         "2\nLattice=\"10 0 0 0 10 0 0 0 10\" Properties=species:S:1:pos:R:3:vel:R:3:"
@@ -277,7 +277,7 @@ TEST(ExtendedXyz, PropertiesNameTheColumns) {
     EXPECT_THAT(file.angular_velocities, IsEmpty());
 }
 
-TEST(ExtendedXyz, PlainXyzHasPositionsOnly) {
+TEST(ReadingExtendedXyz, PlainXyzHasPositionsOnly) {
     const ParticleFile file = parse_particle_file("1\nwater? no, a sphere\nH +1.5 -2 3e2\n",
                                                   "p.xyz", Format::ExtendedXyz);
     EXPECT_THAT(file.positions, ElementsAre(Double3{1.5, -2, 300}));
@@ -285,7 +285,7 @@ TEST(ExtendedXyz, PlainXyzHasPositionsOnly) {
     EXPECT_THAT(file.velocities, IsEmpty());
 }
 
-TEST(ExtendedXyz, BrokenFramesNameTheLineAndProperty) {
+TEST(ReadingExtendedXyz, BrokenFramesNameTheLineAndProperty) {
     const auto error = [](const std::string& text) {
         return error_of(text, "c.xyz", Format::ExtendedXyz);
     };
@@ -319,7 +319,7 @@ TEST(ExtendedXyz, BrokenFramesNameTheLineAndProperty) {
               "c.xyz:4: unexpected end of file: 2 atoms declared on line 1, 1 rows found");
 }
 
-TEST(ExtendedXyz, WhatAseWritesIsRead) {
+TEST(ReadingExtendedXyz, WhatAseWritesIsRead) {
     const std::string python = output::test::python_with_ase();
     if (python.empty()) {
         GTEST_SKIP() << "needs python3 with ASE (apt-get install python3-ase)";
@@ -348,7 +348,7 @@ TEST(ExtendedXyz, WhatAseWritesIsRead) {
 
 // ---- CSV ----
 
-TEST(Csv, TheHeaderNamesTheColumns) {
+TEST(ReadingCsv, TheHeaderNamesTheColumns) {
     const std::string text =
         "id, \"x\", y, z, radius, vx, vy, vz, wx, wy, wz, colour\r\n"
         "0, 1, 2, 3, 0.5, 0.1, 0.2, 0.3, 1, 2, 3, red\r\n"
@@ -361,7 +361,7 @@ TEST(Csv, TheHeaderNamesTheColumns) {
     EXPECT_THAT(file.angular_velocities, ElementsAre(Double3{1, 2, 3}, Double3{0, 0, 1}));
 }
 
-TEST(Csv, BrokenRowsNameTheLineAndField) {
+TEST(ReadingCsv, BrokenRowsNameTheLineAndField) {
     const auto error = [](const std::string& text) { return error_of(text, "g.csv", Format::Csv); };
     EXPECT_EQ(error("x,y,z\n1,2,3\n1,2\n"), "g.csv:3: expected 3 fields (as the header), got 2");
     EXPECT_EQ(error("x,y,z\n1,,3\n"), "g.csv:2: field 2 (y) is empty");
