@@ -25,6 +25,7 @@ set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
 add_library(viper_fuzz_readers STATIC
   ${scene_sources} ${data_sources}
   ${sim}/dem/dem_scene.cpp ${sim}/dem/dem_data.cpp ${sim}/dem/dem_analytic.cpp
+  ${sim}/dem/from_file_generator.cpp
   ${sim}/sph/sph_scene.cpp ${sim}/sph/sph_scenes.cpp ${sim}/sph/sph_data.cpp
   ${sim}/labsphere/labsphere_scene.cpp ${sim}/labsphere/labsphere_data.cpp
   ${sim}/output/checkpoint.cpp ${sim}/output/atomic_file.cpp
