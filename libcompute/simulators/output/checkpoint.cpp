@@ -318,6 +318,19 @@ GroupRecord read_group(Reader& r, const std::string& set, const std::string& wha
         }
         g.attributes.push_back(std::move(a));
     }
+    // The sizes are only backed by bytes through the attributes: a group restores by adding
+    // that many objects, so a size no attribute holds would allocate (or loop) for nothing.
+    std::uint64_t largest_initial = 0;
+    for (const AttributeRecord& a : g.attributes) {
+        largest_initial = std::max(largest_initial, a.initial_count);
+    }
+    if (g.attributes.empty() && (g.size != 0 || g.initial_size != 0)) {
+        r.corrupt(label + " has " + std::to_string(g.size) + " objects but no attribute");
+    }
+    if (g.has_initial && g.initial_size > largest_initial) {
+        r.corrupt(label + " has an initial size of " + std::to_string(g.initial_size) +
+                  " objects but its attributes hold at most " + std::to_string(largest_initial));
+    }
     return g;
 }
 

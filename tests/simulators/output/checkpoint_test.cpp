@@ -309,6 +309,40 @@ TEST(CheckpointErrors, TruncationNamesWhatIsMissing) {
                   std::to_string(bytes.size() - kCheckpointHeaderSize) + " payload bytes)");
 }
 
+// The header's checksum for `bytes` after an edit: what a hostile writer would do, so that a
+// damaged value reaches the payload checks (FNV-1a 64, the format's checksum).
+void reseal(std::vector<std::byte>& bytes) {
+    std::uint64_t hash = 0xcbf29ce484222325ULL;
+    for (std::size_t i = kCheckpointHeaderSize; i < bytes.size(); ++i) {
+        hash = (hash ^ std::to_integer<std::uint64_t>(bytes[i])) * 0x100000001b3ULL;
+    }
+    std::memcpy(bytes.data() + 24, &hash, sizeof hash);
+}
+
+TEST(CheckpointErrors, GroupSizesNoAttributeHoldsAreRefusedBeforeAllocating) {
+    // A found-by-fuzzing case: the initial size of a group is a u64 of its own, and restoring
+    // added that many objects (2^40: an allocation beyond the machine; 4 M: seconds of work).
+    DataSets sets;
+    sets.add(test::make_spheres());
+    sets.get("pour").capture_initial();
+    const auto bytes = serialize_checkpoint(sets, {});
+    const std::string text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    // u32 length, "spheres", u8 object type, u64 size, u8 initial flag, u64 initial size.
+    const auto name = text.find(std::string("\x07\0\0\0spheres", 11));
+    ASSERT_NE(name, std::string::npos);
+    const std::size_t initial_size = name + 4 + 7 + 1 + 8 + 1;
+    for (const std::uint64_t absurd : {std::uint64_t{1} << 40, std::uint64_t{4194305}}) {
+        auto damaged = bytes;
+        std::memcpy(damaged.data() + initial_size, &absurd, sizeof absurd);
+        reseal(damaged);
+        EXPECT_THAT(
+            error_of(damaged),
+            HasSubstr("state.ckp: corrupted checkpoint: group 'spheres' of data set "
+                      "'pour' has an initial size of " +
+                      std::to_string(absurd) + " objects but its attributes hold at most 3"));
+    }
+}
+
 TEST(CheckpointErrors, EveryFlippedByteIsRefused) {
     const auto bytes = serialize_checkpoint(make_state(), make_meta());
     for (std::size_t i = 0; i < bytes.size(); ++i) {
