@@ -47,11 +47,10 @@ endif()
 
 # ---- install + package config so other projects can find_package(viper) --------------------------
 include(CMakePackageConfigHelpers)
-set(VIPER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/viper)
-install(EXPORT viperTargets NAMESPACE viper:: DESTINATION ${VIPER_CMAKE_DIR})
+# (each library's targets are exported by viper_add_library, cmake/ViperLibrary.cmake)
 configure_package_config_file(cmake/viperConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/viperConfig.cmake INSTALL_DESTINATION ${VIPER_CMAKE_DIR}
-  PATH_VARS CMAKE_INSTALL_DATADIR)
+  PATH_VARS CMAKE_INSTALL_DATADIR CMAKE_INSTALL_INCLUDEDIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/viperConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/viperConfig.cmake

@@ -3,7 +3,11 @@
 #
 # One library per layer (docs/architecture.md): its sources are the *.cpp files of the given folders, its
 # public headers the *.hpp files there (installed under include/viper/<path>, private detail/
-# headers excepted). Exported as viper::<EXPORT_NAME>.
+# headers excepted). Exported as viper::<EXPORT_NAME>, in an export set of its own
+# (lib/cmake/viper/viper-<EXPORT_NAME>-targets.cmake), so that the package config loads a
+# component with the dependencies of that component only (cmake/viperConfig.cmake.in).
+set(VIPER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/viper)
+
 function(viper_add_library target)
   cmake_parse_arguments(ARG "" "EXPORT_NAME" "FOLDERS;SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
   set(sources ${ARG_SOURCES})
@@ -30,8 +34,9 @@ function(viper_add_library target)
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
   viper_set_warnings(${target})
 
-  install(TARGETS ${target} EXPORT viperTargets
+  install(TARGETS ${target} EXPORT viper-${ARG_EXPORT_NAME}-targets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT viper-${ARG_EXPORT_NAME}-targets NAMESPACE viper:: DESTINATION ${VIPER_CMAKE_DIR})
   foreach(header IN LISTS headers)
     get_filename_component(dir ${header} DIRECTORY)
     install(FILES ${PROJECT_SOURCE_DIR}/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/viper/${dir})

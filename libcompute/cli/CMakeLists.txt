@@ -7,4 +7,4 @@ add_executable(viper main.cpp subcommands.cpp simulation.cpp summaries.cpp info_
                      run_command.cpp)
 target_link_libraries(viper PRIVATE viper::simulators CLI11::CLI11)
 viper_set_warnings(viper)
-install(TARGETS viper EXPORT viperTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS viper EXPORT viper-simulators-targets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

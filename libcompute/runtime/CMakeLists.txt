@@ -9,6 +9,8 @@ viper_add_library(viper_compute EXPORT_NAME compute
   SOURCES ${embedded}
   PUBLIC_LIBS OpenCL::OpenCL Threads::Threads)
 # clhpp configuration (docs/building.md: the 300/120 pair does not compile with Debian's snapshot).
-target_compile_definitions(viper_compute PRIVATE CL_HPP_TARGET_OPENCL_VERSION=120
-                           CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
-target_compile_definitions(viper_compute PUBLIC CL_TARGET_OPENCL_VERSION=120)
+# Public: a client that includes opencl/native.hpp must compile clhpp as the library did (the
+# same inline cl:: classes, throwing), and it then needs nothing of its own.
+target_compile_definitions(viper_compute PUBLIC CL_TARGET_OPENCL_VERSION=120
+                           CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120
+                           CL_HPP_ENABLE_EXCEPTIONS)

@@ -1,17 +1,42 @@
-# The installed package works for another project: install viper into the build tree, then
-# configure, build and run docs/examples/link-kernels against it. Skipped in sanitizer builds,
-# whose static library needs the sanitizer runtime the example does not link.
+# The installed package works for other projects: install viper into a prefix inside the build
+# tree (not /usr), then configure, build and run out-of-tree clients against it. Skipped in
+# sanitizer builds, whose static libraries need the sanitizer runtime the clients do not link.
 if(VIPER_SANITIZE)
   return()
 endif()
+set(prefix ${PROJECT_BINARY_DIR}/test-install)
+add_test(NAME install.prefix
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${prefix}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_prefix.cmake)
+set_tests_properties(install.prefix PROPERTIES FIXTURES_SETUP viper_installed TIMEOUT 300)
+
+# A client of viper::compute alone, on a machine without Eigen3 and nlohmann_json, that loads
+# an installed kernel through viper_KERNEL_DIR.
 add_test(NAME install.link_kernels_example
-         COMMAND ${CMAKE_COMMAND}
-                 -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DPREFIX=${PROJECT_BINARY_DIR}/test-install
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${prefix}
                  -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/docs/examples/link-kernels
                  -DEXAMPLE_BUILD=${PROJECT_BINARY_DIR}/test-link-kernels
                  -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/link_kernels_example.cmake)
 set_tests_properties(install.link_kernels_example PROPERTIES
-  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 600
+  FIXTURES_REQUIRED viper_installed ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 600
   PASS_REGULAR_EXPRESSION "link-kernels: OK")
+
+# viper::simulators without Eigen3 is refused naming it; viper::compute alone is not.
+add_test(NAME install.missing_dependency_is_named
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${prefix}
+                 -DCLIENT_BUILD=${PROJECT_BINARY_DIR}/test-missing-dependency
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/missing_dependency.cmake)
+set_tests_properties(install.missing_dependency_is_named PROPERTIES
+  FIXTURES_REQUIRED viper_installed TIMEOUT 300 PASS_REGULAR_EXPRESSION "missing-dependency: OK")
+
+# Every installed header compiles alone (tests/install/headers).
+add_test(NAME install.every_header_compiles_alone
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${prefix}
+                 -DCLIENT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/headers
+                 -DCLIENT_BUILD=${PROJECT_BINARY_DIR}/test-installed-headers
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/headers_alone.cmake)
+set_tests_properties(install.every_header_compiles_alone PROPERTIES
+  FIXTURES_REQUIRED viper_installed TIMEOUT 900 PASS_REGULAR_EXPRESSION "headers-alone: OK")

@@ -1,22 +1,23 @@
-# Script mode: install, configure the example against the install prefix, build it, run it.
+# Script mode: configures docs/examples/link-kernels against the package installed in PREFIX on
+# a machine as a client of viper::compute alone sees it (Eigen3 and nlohmann_json cannot be
+# found), builds it and runs it. The example loads an installed kernel through
+# viper_KERNEL_DIR, which must lie in PREFIX.
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   message("${out}${err}")
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "failed (${status}): ${ARGN}")
   endif()
+  set(output "${out}${err}" PARENT_SCOPE)
 endfunction()
 
-file(REMOVE_RECURSE ${PREFIX} ${EXAMPLE_BUILD})
-run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX})
-foreach(installed include/viper/libcompute/runtime/opencl/context.hpp
-                  include/viper/kernels/common/viper_shared.h
-                  share/viper/kernels/common/self_check.cl lib/cmake/viper/viperConfig.cmake)
-  if(NOT EXISTS ${PREFIX}/${installed})
-    message(FATAL_ERROR "install is missing ${installed}")
-  endif()
-endforeach()
+file(REMOVE_RECURSE ${EXAMPLE_BUILD})
 run(${CMAKE_COMMAND} -S ${EXAMPLE_DIR} -B ${EXAMPLE_BUILD} -G ${GENERATOR}
-    -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON)
 run(${CMAKE_COMMAND} --build ${EXAMPLE_BUILD})
 run(${EXAMPLE_BUILD}/link_kernels)
+string(FIND "${output}" "kernels from ${PREFIX}/share/viper/kernels" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "link_kernels did not load its kernel from ${PREFIX}/share/viper/kernels")
+endif()

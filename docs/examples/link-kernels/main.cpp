@@ -1,13 +1,19 @@
 // link_kernels — uses viper's runtime from another project: picks a device, builds a kernel
 // that includes viper's shared header (resolved from the sources embedded in the library),
-// runs it, and checks the result on the CPU.
+// runs it, and checks the result on the CPU; then loads the self-check kernel from the
+// installed files (VIPER_KERNEL_DIR, the package's viper_KERNEL_DIR) and checks that it is the
+// source the library embeds.
 #include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <libcompute/runtime/error.hpp>
 #include <libcompute/runtime/opencl/buffer_manager.hpp>
 #include <libcompute/runtime/opencl/context.hpp>
 #include <libcompute/runtime/opencl/kernel_manager.hpp>
+#include <libcompute/runtime/opencl/kernel_sources.hpp>
 #include <libcompute/runtime/opencl/self_check.hpp>
 
 constexpr const char* kSource = R"(
@@ -17,6 +23,15 @@ __kernel void square(__global vp_float* values, const vp_uint count) {
     if (i < count) values[i] = values[i] * values[i];
 }
 )";
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw viper::Error(path + ": cannot be read");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
 
 int main() {
     try {
@@ -44,10 +59,23 @@ int main() {
                 return 1;
             }
         }
+        // The installed kernels are the embedded ones, and build from the file.
+        const std::string kernel_dir = VIPER_KERNEL_DIR;
+        const std::string installed = read_file(kernel_dir + "/common/self_check.cl");
+        if (installed != viper::kernel_source("common/self_check.cl")) {
+            std::printf(
+                "link-kernels: FAILED: %s/common/self_check.cl is not the embedded source\n",
+                kernel_dir.c_str());
+            return 1;
+        }
+        (void)kernels.create_kernel(
+            kernels.build_program_from_source("common/self_check.cl", installed),
+            "self_check_saxpy");
         // The library's own kernels are embedded as well.
         const auto check = viper::run_self_check(context, 4096);
-        std::printf("link-kernels: OK on %s (%u squares; self-check %s)\n",
-                    context.device().name.c_str(), count, check.passed ? "passed" : "FAILED");
+        std::printf("link-kernels: OK on %s (%u squares; kernels from %s; self-check %s)\n",
+                    context.device().name.c_str(), count, kernel_dir.c_str(),
+                    check.passed ? "passed" : "FAILED");
         return check.passed ? 0 : 1;
     } catch (const viper::Error& error) {
         std::printf("link-kernels: error: %s\n", error.what());
