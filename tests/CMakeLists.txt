@@ -25,6 +25,17 @@ function(viper_add_test_folder name folder)
 endfunction()
 
 viper_add_test_folder(runtime_opencl_tests runtime/opencl)
+# Every kernel program also compiles without warnings for PoCL's kernel libraries of narrower x86
+# targets (docs/building.md, "Other CPU targets"), each as library:the device it must give.
+foreach(variant sse2:athlon64 avx:sandybridge)
+  string(REPLACE ":" ";" variant ${variant})
+  list(GET variant 0 library)
+  list(GET variant 1 device)
+  add_test(NAME runtime.opencl.KernelWarnings.pocl_${library}
+           COMMAND runtime_opencl_tests --gtest_filter=KernelWarnings.*)
+  set_tests_properties(runtime.opencl.KernelWarnings.pocl_${library} PROPERTIES TIMEOUT 300
+    ENVIRONMENT "POCL_KERNELLIB_NAME=${library};VIPER_EXPECTED_DEVICE=${device};POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache-${library}")
+endforeach()
 viper_add_test_folder(runtime_data_tests runtime/data)
 if(VIPER_SANITIZE)
   # The typed tests over every element type are the slowest file to compile: 130 s at -O1 with

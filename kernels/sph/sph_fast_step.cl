@@ -199,8 +199,6 @@ __kernel void sph_fast_gather(__global const uint* from, __global const float* s
     fields[AT(F_SORTED_Z, k)] = state[AT(S_HZ, s)];
 }
 
-#define LOAD16(p) ((float16)(vload8(0, (p)), vload8(1, (p))))
-
 /* The candidates of cluster g (slots [g VW, g VW + VW)) at a sort, from the sorted keys and
  * positions: every particle closer than `reach` to one of its lanes, ascending, each once.
  * (Closer than reach to the cluster's bounding box was tried: as many candidates in a lattice,
@@ -270,7 +268,7 @@ __kernel void sph_fast_candidates(__global const uint* keys, __global const uint
         for (uint j = max(found[e].x, done); j < end; j += 16) {
             /* 16 consecutive slots; those past `end` are masked (the loads stay inside the
              * state buffer: position arrays are followed by others). Loaded and stored in
-             * halves, as lanes.h does for VW = 16. */
+             * pieces, as lanes.h does for VW = 16 (LOAD16, STORE16). */
             const float16 x = LOAD16(state + AT(S_HX, j));
             const float16 y = LOAD16(state + AT(S_HY, j));
             const float16 z = LOAD16(state + AT(S_HZ, j));
@@ -283,8 +281,7 @@ __kernel void sph_fast_candidates(__global const uint* keys, __global const uint
                 (uint16)(j) + (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
             const int16 inside = near & (slot < (uint16)(end));
             int flags[16];
-            vstore8(inside.lo, 0, flags);
-            vstore8(inside.hi, 1, flags);
+            STORE16(inside, flags);
             /* appended without a branch (the test is unpredictable): every slot is written,
              * and the count moves on past those within reach */
             for (uint l = 0; l < 16; ++l) {

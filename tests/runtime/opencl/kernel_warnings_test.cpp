@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <set>
 #include <string>
 #include <string_view>
@@ -92,6 +93,17 @@ TEST(KernelWarnings, EveryEmbeddedProgramIsInTheTable) {
         EXPECT_TRUE(listed.contains(std::string(source.path)))
             << source.path << " is embedded but not built here";
     }
+}
+
+// tests/CMakeLists.txt reruns this suite with PoCL's kernel libraries for narrower x86 targets
+// (POCL_KERNELLIB_NAME=sse2: no AVX, where an 8-lane vector through a call warns; avx), naming
+// the device each must give in VIPER_EXPECTED_DEVICE, so that a PoCL which ignored the variant
+// could not pass for it (docs/building.md, "Other CPU targets").
+TEST(KernelWarnings, RunsOnTheExpectedDevice) {
+    const char* expected = std::getenv("VIPER_EXPECTED_DEVICE");
+    if (expected == nullptr)
+        GTEST_SKIP() << "VIPER_EXPECTED_DEVICE is not set (only the CPU-target variants set it)";
+    EXPECT_THAT(testing::test_context().device().name, HasSubstr(expected));
 }
 
 // The check itself: -Werror reaches the device compiler, so a warning fails the build.
