@@ -40,3 +40,23 @@ add_test(NAME install.every_header_compiles_alone
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/headers_alone.cmake)
 set_tests_properties(install.every_header_compiles_alone PROPERTIES
   FIXTURES_REQUIRED viper_installed TIMEOUT 900 PASS_REGULAR_EXPRESSION "headers-alone: OK")
+
+# docs/kernels.md's worked example: docs/examples/pyopencl/dem_step.py drives the installed DEM
+# kernels from pyopencl and must reach the bits DemSimulator reaches (dem_step_reference writes
+# the scene and DemSimulator's result). Debian's python3-pyopencl serves /usr/bin/python3, so
+# that one is looked for first; without pyopencl the script exits 77 and the test is skipped.
+add_executable(dem_step_reference dem_step_reference.cpp)
+target_link_libraries(dem_step_reference PRIVATE viper::simulators)
+viper_set_warnings(dem_step_reference)
+find_program(VIPER_PYOPENCL_PYTHON NAMES python3 HINTS /usr/bin)
+set(scene ${PROJECT_BINARY_DIR}/test-pyopencl/dem_step_scene.json)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/test-pyopencl)
+add_test(NAME install.dem_step_reference COMMAND dem_step_reference ${scene})
+set_tests_properties(install.dem_step_reference PROPERTIES FIXTURES_SETUP dem_step_scene
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 300)
+add_test(NAME install.pyopencl_dem_step_matches_dem_simulator
+         COMMAND ${VIPER_PYOPENCL_PYTHON} ${PROJECT_SOURCE_DIR}/docs/examples/pyopencl/dem_step.py
+                 --kernels ${prefix}/share/viper/kernels --scene ${scene} --compare)
+set_tests_properties(install.pyopencl_dem_step_matches_dem_simulator PROPERTIES
+  FIXTURES_REQUIRED "viper_installed;dem_step_scene" ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
+  TIMEOUT 300 SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "the same bits as DemSimulator")
