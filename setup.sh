@@ -16,7 +16,7 @@ cd "$(dirname "$0")"
 PACKAGES=(
   cmake ninja-build g++ git pkg-config
   pocl-opencl-icd ocl-icd-opencl-dev opencl-clhpp-headers opencl-c-headers clinfo
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev python3-pyopencl
   libglm-dev libglfw3-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
   libglew-dev libstb-dev libgl-dev libgl1-mesa-dri xvfb xauth
 )

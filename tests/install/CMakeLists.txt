@@ -60,3 +60,11 @@ add_test(NAME install.pyopencl_dem_step_matches_dem_simulator
 set_tests_properties(install.pyopencl_dem_step_matches_dem_simulator PROPERTIES
   FIXTURES_REQUIRED "viper_installed;dem_step_scene" ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
   TIMEOUT 300 SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "the same bits as DemSimulator")
+
+# docs/kernels.md's signatures and struct tables are those of the installed kernels.
+add_test(NAME install.kernel_reference_matches_the_kernels
+         COMMAND ${CMAKE_COMMAND} -DKERNEL_DIR=${prefix}/share/viper/kernels
+                 -DDOC=${PROJECT_SOURCE_DIR}/docs/kernels.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/kernel_reference.cmake)
+set_tests_properties(install.kernel_reference_matches_the_kernels PROPERTIES
+  FIXTURES_REQUIRED viper_installed TIMEOUT 120 PASS_REGULAR_EXPRESSION "kernel-reference: OK")
