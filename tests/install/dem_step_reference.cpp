@@ -46,7 +46,8 @@ DataSets lattice_scene() {
     for (unsigned i = 0; i < 64; ++i) {
         Sphere s;
         s.radius = 0.45 + 0.05 * uniform();
-        s.position = {0.5 + 0.95 * (i % 4), 0.5 + 0.95 * (i / 4 % 4), 0.5 + 0.95 * (i / 16)};
+        const unsigned x = i % 4, y = i / 4 % 4, z = i / 16;  // lattice cell
+        s.position = {0.5 + 0.95 * x, 0.5 + 0.95 * y, 0.5 + 0.95 * z};
         for (int c = 0; c < 3; ++c) {
             s.velocity[c] = 4.0 * (uniform() - 0.5);
             s.angular_velocity[c] = 2.0 * (uniform() - 0.5);
