@@ -8,6 +8,6 @@ function(run)
 endfunction()
 file(REMOVE_RECURSE ${CLIENT_BUILD})
 run(${CMAKE_COMMAND} -S ${CLIENT_DIR} -B ${CLIENT_BUILD} -G ${GENERATOR}
-    -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Debug)
 run(${CMAKE_COMMAND} --build ${CLIENT_BUILD})
 message("headers-alone: OK")

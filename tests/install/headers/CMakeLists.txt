@@ -42,6 +42,9 @@ endforeach()
 foreach(component compute integrators broadphase simulators)
   add_library(headers_of_${component} OBJECT ${units_${component}})
   target_link_libraries(headers_of_${component} PRIVATE viper::${component})
-  target_compile_options(headers_of_${component} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  # Parsing is what is tested: no code generation (a cold build of 64 headers took 3 minutes
+  # at -O3 on two cores).
+  target_compile_options(headers_of_${component} PRIVATE -Wall -Wextra -Wpedantic -Werror
+                         -fsyntax-only)
 endforeach()
 message(STATUS "viper_installed_headers: ${header_count} headers, each compiled alone")
