@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "libcompute/cli/option_checks.hpp"
 #include "libcompute/cli/subcommands.hpp"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/runtime/opencl/context.hpp"
@@ -43,7 +44,7 @@ void add_info_command(CLI::App& app) {
                      "Device: index, platform:device, gpu, cpu or a name substring "
                      "(default: $VIPER_DEVICE, else the first GPU, else the first CPU)");
     info->add_option("--elements", options->elements, "Elements the self-check computes")
-        ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 26));
+        ->check(count_in(1, std::uint64_t{1} << 26));
     info->callback([options] { run_info(*options); });
 }
 

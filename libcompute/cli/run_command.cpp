@@ -8,15 +8,19 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "libcompute/cli/option_checks.hpp"
 #include "libcompute/cli/simulation.hpp"
 #include "libcompute/cli/subcommands.hpp"
 #include "libcompute/cli/summaries.hpp"
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/output/atomic_file.hpp"
 #include "libcompute/simulators/output/checkpoint.hpp"
 #include "libcompute/simulators/output/frame_writer.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
@@ -33,7 +37,7 @@ struct RunOptions : SimulationChoices {
     std::optional<std::string> format;
     std::optional<std::uint64_t> every;
     std::string checkpoint;  // file to write
-    std::uint64_t checkpoint_every = 0;
+    std::optional<std::uint64_t> checkpoint_every;
     std::string restart;  // checkpoint to continue from
     bool quiet = false;
 };
@@ -93,8 +97,8 @@ class Progress {
     std::uint64_t shown_step_ = UINT64_MAX;
 };
 
-// Where a run writes: frames every `every` steps (no writer: none), the checkpoint file every
-// `checkpoint_every` steps and at the end (empty path: none).
+// Where a run writes: frames every `every` steps and of the last step (no writer: none), the
+// checkpoint file every `checkpoint_every` steps and at the end (empty path: none).
 struct RunOutputs {
     std::unique_ptr<output::FrameWriter> writer;
     std::uint64_t every = 0;
@@ -103,33 +107,69 @@ struct RunOutputs {
     std::string simulator;  // recorded in the checkpoint ("dem", "sph")
 };
 
+// Refuses frame options that would write nothing, before anything is computed or created: the
+// user asked for output, so silence is not an answer (docs/cli.md, "Output").
+void check_frame_request(const RunOptions& options, const scene::Scene& scene,
+                         std::uint64_t every) {
+    const auto& scene_output = scene.run.output;
+    const bool has_folder = options.out || scene_output;
+    if (options.out && every == 0) {
+        if (options.every)
+            throw Error("--every 0 with --out " + *options.out +
+                        ": --every 0 writes no frames; give --every K (K >= 1) for a frame every "
+                        "K steps, or leave out --out");
+        throw Error("--out " + *options.out + ": how often? add --every K for a frame every K " +
+                    "steps (the scene sets no run.output.every)");
+    }
+    if (every > 0 && options.every && !has_folder)
+        throw Error("--every " + std::to_string(every) +
+                    ": frames need a folder: add --out DIR (the scene has no run.output)");
+    if (options.format && !(has_folder && every > 0))
+        throw Error("--format " + *options.format + ": no frames are written, so no format is " +
+                    "used: add " + (has_folder ? "--every K" : "--out DIR --every K"));
+}
+
 // The outputs the command line and the scene's "run" section ask for (the command line wins);
-// frames of `group`.
+// frames of `group`. Everything is checked here, at the start: a folder in use, an unwritable
+// checkpoint path or a request that writes nothing is refused before the first step.
 RunOutputs choose_outputs(const RunOptions& options, const scene::Scene& scene,
                           const std::string& group, const std::string& simulator) {
     RunOutputs outputs;
     outputs.simulator = simulator;
-    const auto scene_output = scene.run.output;
+    const auto& scene_output = scene.run.output;
     outputs.every = options.every.value_or(scene_output ? scene_output->every : 0);
-    if (options.out || (scene_output && outputs.every > 0)) {
+    check_frame_request(options, scene, outputs.every);
+    if (outputs.every > 0 && (options.out || scene_output)) {
         const auto format = output::format_from_string(
             options.format.value_or(scene_output ? scene_output->format : "vtp"));
         if (simulator == "sph" && format != output::Format::Vtp && format != output::Format::Csv)
             throw Error("frame format '" + std::string(output::to_string(format)) +
                         "': SPH frames are written as vtp or csv (the lammps and xyz columns "
                         "are those of DEM spheres)");
-        const auto directory =
-            options.out.value_or(scene_output ? scene_output->directory : "output");
+        const auto directory = options.out ? *options.out : scene_output->directory;
         outputs.writer = output::make_writer(
             format, directory, scene.name,
             {.group = group, .binary = scene_output ? scene_output->binary : true});
     }
     outputs.checkpoint_path = options.checkpoint;
-    outputs.checkpoint_every = options.checkpoint_every;
+    outputs.checkpoint_every = options.checkpoint_every.value_or(0);
+    std::string origin = "--checkpoint " + options.checkpoint;
     if (outputs.checkpoint_path.empty() && scene.run.checkpoint) {
         outputs.checkpoint_path = scene.run.checkpoint->path;
-        if (outputs.checkpoint_every == 0)
+        origin = "the scene's run.checkpoint.path '" + outputs.checkpoint_path + "'";
+        if (!options.checkpoint_every)
             outputs.checkpoint_every = scene.run.checkpoint->every;
+    }
+    if (outputs.checkpoint_path.empty() && outputs.checkpoint_every > 0)
+        throw Error("--checkpoint-every " + std::to_string(outputs.checkpoint_every) +
+                    ": no checkpoint file to write: add --checkpoint FILE");
+    if (!outputs.checkpoint_path.empty()) {
+        try {
+            output::check_writable(outputs.checkpoint_path);
+        } catch (const Error& error) {
+            throw Error(origin + ": " + error.what() + " (checked before the first step; " +
+                        "viper creates no folder for a checkpoint)");
+        }
     }
     return outputs;
 }
@@ -159,35 +199,50 @@ std::string describe_outputs(const RunOutputs& outputs) {
     return text;
 }
 
-// What the run left behind, for the summary.
-std::string describe_written(const RunOutputs& outputs, std::uint64_t frames) {
+// The frames a run has written, for the summary.
+struct FramesWritten {
+    std::uint64_t count = 0;
+    std::uint64_t first_step = 0, last_step = 0;
+};
+
+// What the run left behind, for the summary: "3 frames in out/ (ParaView: out/s.pvd), steps 0
+// to 20; checkpoint run.ckp at step 20".
+std::string describe_written(const RunOutputs& outputs, const FramesWritten& frames,
+                             std::uint64_t last_step) {
     std::string text;
-    if (frames > 0) {
+    if (frames.count > 0) {
         const auto& writer = *outputs.writer;
-        text = std::to_string(frames) + " frame" + (frames == 1 ? "" : "s") + " in " +
+        text = std::to_string(frames.count) + " frame" + (frames.count == 1 ? "" : "s") + " in " +
                writer.directory().string() + "/";
         if (!writer.series_path().empty())
             text += " (ParaView: " + writer.series_path().string() + ")";
+        text += frames.count == 1 ? ", step " + std::to_string(frames.last_step)
+                                  : ", steps " + std::to_string(frames.first_step) + " to " +
+                                        std::to_string(frames.last_step);
     } else {
         text = "no frames";
     }
     if (!outputs.checkpoint_path.empty())
-        text += "; checkpoint " + outputs.checkpoint_path;
+        text += "; checkpoint " + outputs.checkpoint_path + " at step " + std::to_string(last_step);
     return text;
 }
 
-// Runs `steps` steps with the outputs and the progress line. On a failure it keeps what was
-// computed: the state goes to "<checkpoint>.failed" (never over the last good checkpoint)
-// before the error propagates. Returns the seconds the steps took and the frames written.
+// Runs `steps` steps with the outputs and the progress line: a frame of step 0 (unless the run
+// continues a restart), of every multiple of `every` and of the last step, so the final state
+// is always written. On a failure it keeps what was computed: the state goes to
+// "<checkpoint>.failed" (never over the last good checkpoint) before the error propagates.
+// Returns the seconds the steps took and what was written.
 RunReport run_with_outputs(Simulator& simulator, std::uint64_t steps, const RunOutputs& outputs,
                            std::size_t particles, bool quiet) {
     auto& set = simulator.data_sets().active();
     std::string checkpoint_path = outputs.checkpoint_path;
-    std::uint64_t frames_written = 0;
+    FramesWritten frames_written;
     const auto write_frame = [&] {
         simulator.copy_to_host();
         outputs.writer->write(set, {simulator.steps(), simulator.time()});
-        ++frames_written;
+        if (frames_written.count++ == 0)
+            frames_written.first_step = simulator.steps();
+        frames_written.last_step = simulator.steps();
     };
     const auto write_checkpoint = [&] {
         simulator.copy_to_host();
@@ -218,14 +273,16 @@ RunReport run_with_outputs(Simulator& simulator, std::uint64_t steps, const RunO
             if (checkpoints && simulator.steps() % outputs.checkpoint_every == 0)
                 write_checkpoint();
         }
-    } catch (const Error&) {
+        if (frames && (frames_written.count == 0 || frames_written.last_step != last))
+            write_frame();
+    } catch (...) {  // whatever failed, the state computed so far is kept
         progress.finish(simulator.steps());
         if (!checkpoint_path.empty()) {
             checkpoint_path += ".failed";
             try {
                 write_checkpoint();
                 std::fprintf(stderr, "state at the failure saved to %s\n", checkpoint_path.c_str());
-            } catch (const Error& error) {
+            } catch (const std::exception& error) {
                 std::fprintf(stderr, "could not save the state at the failure: %s\n", error.what());
             }
         }
@@ -235,7 +292,38 @@ RunReport run_with_outputs(Simulator& simulator, std::uint64_t steps, const RunO
     if (!checkpoint_path.empty())
         write_checkpoint();
     simulator.copy_to_host();
-    return {progress.seconds(), steps, describe_written(outputs, frames_written)};
+    return {progress.seconds(), steps, describe_written(outputs, frames_written, last)};
+}
+
+// Removes what runs killed mid-write left beside the checkpoint (the frame writer cleared its
+// folder already); returns everything removed from either.
+std::vector<std::filesystem::path> remove_leftovers(const RunOutputs& outputs) {
+    std::vector<std::filesystem::path> removed;
+    if (outputs.writer)
+        removed = outputs.writer->removed_leftovers();
+    if (!outputs.checkpoint_path.empty()) {
+        const std::filesystem::path path = outputs.checkpoint_path;
+        const auto folder =
+            path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+        for (auto& leftover :
+             output::remove_abandoned_temporaries(folder, path.filename().string()))
+            removed.push_back(std::move(leftover));
+    }
+    return removed;
+}
+
+// Says, before the run, what the user may not expect from the outputs chosen.
+void note_outputs(const RunOutputs& outputs, const std::vector<std::filesystem::path>& removed,
+                  std::uint64_t first, std::uint64_t steps) {
+    for (const auto& leftover : removed)
+        std::cerr << "removed " << leftover.string()
+                  << " (left by a run that ended while writing it)\n";
+    if (writes_frames(outputs) && steps > 0 &&
+        (first + steps) / outputs.every == first / outputs.every)
+        std::cerr << "note: the run (steps " << first << " to " << first + steps
+                  << ") reaches no multiple of the frame interval, " << outputs.every
+                  << " steps: frames of "
+                  << (first == 0 ? "its first and last step" : "its last step") << " only\n";
 }
 
 void run(const RunOptions& options) {
@@ -250,15 +338,22 @@ void run(const RunOptions& options) {
         std::cerr << "warning: " << warning << "\n";
     if (!options.restart.empty())
         restart_from(options.restart, plan);
-    if (!options.quiet)
+    const std::uint64_t steps = options.steps.value_or(loaded.run.steps.value_or(1000));
+    if (steps > kMaxCount - std::min(plan.resumed.step, kMaxCount))
+        throw Error(std::to_string(steps) + " steps from step " +
+                    std::to_string(plan.resumed.step) + " would pass step " +
+                    std::to_string(kMaxCount) + ", the last the clock counts exactly");
+    const auto removed = remove_leftovers(outputs);
+    if (!options.quiet) {
+        note_outputs(outputs, removed, plan.resumed.step, steps);
         print_preamble(plan.data_sets.active(), plan.simulator);
+    }
 
     ComputeContext context({.device = options.device, .profiling = false});
     std::cerr << "device: " << context.device().name << " (" << context.device().platform_name
               << ")\n";
     const std::string particles = plan.particles;
     auto simulator = start_simulation(context, std::move(plan));
-    const std::uint64_t steps = options.steps.value_or(loaded.run.steps.value_or(1000));
     const std::size_t count = simulator->data_sets().active().group(particles).size();
     const RunReport report = run_with_outputs(*simulator, steps, outputs, count, options.quiet);
     print_summary(*simulator, report);
@@ -270,16 +365,22 @@ void add_run_command(CLI::App& app) {
         app.add_subcommand("run", "Run a DEM or SPH scene (default: the embedded DEM scene)");
     command->add_option("scene", options->scene, "Scene file (JSON, docs/scene-format.md)")
         ->check(CLI::ExistingFile);
-    command->add_option("-n,--steps", options->steps, "Steps to run (default: the scene's)");
+    command->add_option("-n,--steps", options->steps, "Steps to run (default: the scene's)")
+        ->check(count_in(0, kMaxCount));
     command->add_option("-d,--device", options->device,
                         "Device: index, platform:device, gpu, cpu or a name substring");
-    command->add_option("-o,--out", options->out, "Directory for frames");
+    command->add_option("-o,--out", options->out, "Directory for frames (needs an interval)");
     command->add_option("-f,--format", options->format, "Frame format: vtk|vtp, lammps, xyz, csv");
-    command->add_option("-e,--every", options->every, "Write a frame every K steps");
+    command
+        ->add_option("-e,--every", options->every,
+                     "Write a frame every K steps, and of the last step (0: no frames)")
+        ->check(count_in(0, kMaxCount));
     add_simulation_options(*command, *options);
     command->add_option("--checkpoint", options->checkpoint, "Checkpoint file to write");
-    command->add_option("--checkpoint-every", options->checkpoint_every,
-                        "Write the checkpoint every K steps (and at the end)");
+    command
+        ->add_option("--checkpoint-every", options->checkpoint_every,
+                     "Write the checkpoint every K steps (and at the end; 0: only at the end)")
+        ->check(count_in(0, kMaxCount));
     command->add_option("--restart", options->restart, "Continue from a checkpoint file")
         ->check(CLI::ExistingFile);
     command->add_flag("-q,--quiet", options->quiet, "No progress output");

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "libcompute/cli/option_checks.hpp"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_simulator.hpp"
 #include "libcompute/simulators/labsphere/labsphere_data.hpp"
@@ -101,9 +102,9 @@ void add_simulation_options(CLI::App& command, SimulationChoices& choices) {
     command
         .add_option("--offset", choices.offset,
                     "Offset (Verlet skin) as a fraction of the largest radius")
-        ->check(CLI::NonNegativeNumber);
+        ->check(finite_number_at_least(0));
     command.add_option("--max-speed", choices.max_speed, "v_max for fixed_skip rebuilds [m/s]")
-        ->check(CLI::PositiveNumber);
+        ->check(finite_number_above(0));
     command
         .add_option("--program", choices.program,
                     "Step program: DEM fast (default; thesis for LabSphere scenes), thesis (the "

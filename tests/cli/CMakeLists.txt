@@ -136,3 +136,128 @@ add_test(NAME cli.run_labsphere_scene_gets_the_thesis_program
 set_tests_properties(cli.run_labsphere_scene_gets_the_thesis_program PROPERTIES
   ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "running the thesis program.*summary after step 50.*captured in sinks +0 \\(of 3 spheres\\)")
+
+# ---- Refusals: absurd input is refused with one clear line and a non-zero exit status, before
+# any step (expect_refusal.cmake); a number is never wrapped, a request for output never ignored.
+# viper_cli_refusal(NAME "ARGUMENTS" "EXPECTED" [NOT_CREATED path] [LAUNCHER program]); ';' in a
+# CMake argument splits it, so the expectations match it with '.'.
+function(viper_cli_refusal name arguments expected)
+  cmake_parse_arguments(PARSE_ARGV 3 refusal "" "NOT_CREATED;LAUNCHER" "")
+  set(extra "")
+  if(refusal_NOT_CREATED)
+    list(APPEND extra "-DNOT_CREATED=${refusal_NOT_CREATED}")
+  endif()
+  if(refusal_LAUNCHER)
+    list(APPEND extra "-DLAUNCHER=${refusal_LAUNCHER}")
+  endif()
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper> "-DARGUMENTS=${arguments}"
+                   "-DEXPECTED=${expected}" ${extra}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_refusal.cmake)
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}")
+endfunction()
+set(small ${CMAKE_CURRENT_SOURCE_DIR}/data/small_scene.json)
+set(count_range "expected a whole number from 0 to 9007199254740992\n")
+
+# The subcommand: an unknown word is named, with the subcommands there are.
+viper_cli_refusal(an_unknown_subcommand_is_named "bogus"
+  "^viper: error: unknown subcommand 'bogus'. the subcommands are info, run")
+viper_cli_refusal(a_missing_subcommand_lists_them ""
+  "^viper: error: a subcommand is required. the subcommands are info, run")
+
+# Counts: negative, fractional, exponent, beyond 2^64 or beyond 2^53 (the clock's exact range).
+viper_cli_refusal(run_refuses_negative_steps "run ${small} --steps -1"
+  "^viper: error: --steps: -1: ${count_range}")
+viper_cli_refusal(run_refuses_steps_beyond_64_bits "run ${small} --steps 99999999999999999999"
+  "^viper: error: --steps: 99999999999999999999: ${count_range}")
+viper_cli_refusal(run_refuses_steps_in_exponent_form "run ${small} --steps 1e30"
+  "^viper: error: --steps: 1e30: ${count_range}")
+viper_cli_refusal(run_refuses_steps_beyond_the_clock "run ${small} --steps 9007199254740993"
+  "^viper: error: --steps: 9007199254740993: ${count_range}")
+viper_cli_refusal(run_refuses_a_fractional_step_count "run ${small} --steps 2.5"
+  "^viper: error: --steps: 2.5: ${count_range}")
+viper_cli_refusal(run_refuses_a_negative_frame_interval "run ${small} --every -1 --out unused"
+  "^viper: error: --every: -1: ${count_range}")
+viper_cli_refusal(run_refuses_a_negative_checkpoint_interval
+  "run ${small} --checkpoint-every -1 --checkpoint unused.ckp"
+  "^viper: error: --checkpoint-every: -1: ${count_range}")
+viper_cli_refusal(info_refuses_a_negative_element_count "info --elements -1"
+  "^viper: error: --elements: -1: expected a whole number from 1 to 67108864\n")
+viper_cli_refusal(info_refuses_a_hexadecimal_element_count "info --elements 0x10"
+  "^viper: error: --elements: 0x10: expected a whole number from 1 to 67108864\n")
+# Reals: finite, in range of the float they are stored in, bounded below where physics says so.
+viper_cli_refusal(run_refuses_a_nan_offset "run ${small} --offset nan"
+  "^viper: error: --offset: nan: expected a finite number ≥ 0\n")
+viper_cli_refusal(run_refuses_an_offset_beyond_float "run ${small} --offset 1e39"
+  "^viper: error: --offset: 1e39: expected a finite number ≥ 0\n")
+viper_cli_refusal(run_refuses_an_infinite_max_speed "run ${small} --max-speed inf"
+  "^viper: error: --max-speed: inf: expected a finite number > 0\n")
+viper_cli_refusal(run_refuses_a_zero_max_speed "run ${small} --max-speed 0"
+  "^viper: error: --max-speed: 0: expected a finite number > 0\n")
+
+# Output asked for but not written is refused, before anything is created.
+viper_cli_refusal(run_refuses_out_without_an_interval
+  "run ${small} --steps 1 --out ${CMAKE_CURRENT_BINARY_DIR}/refused-no-interval"
+  "^viper: error: --out [^\n]*refused-no-interval: how often. add --every K"
+  NOT_CREATED ${CMAKE_CURRENT_BINARY_DIR}/refused-no-interval)
+viper_cli_refusal(run_refuses_every_0_with_out
+  "run ${small} --steps 1 --every 0 --out ${CMAKE_CURRENT_BINARY_DIR}/refused-every-0"
+  "^viper: error: --every 0 with --out [^\n]*refused-every-0: --every 0 writes no frames"
+  NOT_CREATED ${CMAKE_CURRENT_BINARY_DIR}/refused-every-0)
+viper_cli_refusal(run_refuses_every_without_a_folder "run ${small} --steps 1 --every 5"
+  "^viper: error: --every 5: frames need a folder: add --out DIR")
+viper_cli_refusal(run_refuses_format_without_frames "run ${small} --steps 1 --format csv"
+  "^viper: error: --format csv: no frames are written, so no format is used: add --out DIR --every K")
+viper_cli_refusal(run_refuses_checkpoint_every_without_a_file
+  "run ${small} --steps 1 --checkpoint-every 5"
+  "^viper: error: --checkpoint-every 5: no checkpoint file to write: add --checkpoint FILE")
+# An unwritable checkpoint path is found at the start, not after the steps; no folder is made.
+viper_cli_refusal(run_refuses_a_checkpoint_in_a_missing_folder
+  "run ${small} --checkpoint ${CMAKE_CURRENT_BINARY_DIR}/no-such-folder/run.ckp"
+  "^viper: error: --checkpoint [^\n]*no-such-folder/run.ckp: cannot write [^\n]*: folder '[^\n]*no-such-folder' does not exist \\(checked before the first step"
+  NOT_CREATED ${CMAKE_CURRENT_BINARY_DIR}/no-such-folder)
+viper_cli_refusal(run_refuses_a_checkpoint_that_is_a_folder
+  "run ${small} --checkpoint ${CMAKE_CURRENT_BINARY_DIR}"
+  "^viper: error: --checkpoint [^\n]*: cannot write [^\n]*: it is a folder")
+
+if(VIPER_BUILD_VIEWER)
+  viper_cli_refusal(view_refuses_negative_frames "view --frames -1"
+    "^viper: error: --frames: -1: ${count_range}")
+  viper_cli_refusal(view_refuses_a_nan_colour_bound "view --colour-max nan"
+    "^viper: error: --colour-max: nan: expected a finite number\n")
+  viper_cli_refusal(view_refuses_a_size_beyond_int "view --frames 1 --size 99999999999x10"
+    "^viper: error: --size '99999999999x10': expected WIDTHxHEIGHT in pixels, e.g. 1280x720")
+  viper_cli_refusal(view_refuses_an_empty_size "view --frames 1 --size 0x10"
+    "^viper: error: --size '0x10': expected WIDTHxHEIGHT")
+  # Beyond what OpenGL draws (Mesa llvmpipe under Xvfb: 16384), or for a window the screen
+  # (with_xvfb.sh's is 640×480): the size, the limit and its source, not a raw X error.
+  viper_cli_refusal(view_refuses_a_size_beyond_the_gl_limits
+    "view ${small} --frames 1 --size 100000x100000"
+    "viper: error: --size 100000x100000: window size 100000×100000 is larger than this display draws: at most [0-9]+×[0-9]+ \\(GL_MAX_VIEWPORT_DIMS [0-9]+×[0-9]+, GL_MAX_TEXTURE_SIZE [0-9]+, GL_MAX_RENDERBUFFER_SIZE [0-9]+ of "
+    LAUNCHER ${PROJECT_SOURCE_DIR}/tests/viewer/with_xvfb.sh)
+  viper_cli_refusal(view_refuses_a_window_larger_than_the_screen
+    "view ${small} --size 1000x600"
+    "viper: error: --size 1000x600: window size 1000×600 is larger than this display draws: at most 640×480 \\([^\n]*. the screen is 640×480\\). headless \\(--frames N\\) windows need not fit the screen"
+    LAUNCHER ${PROJECT_SOURCE_DIR}/tests/viewer/with_xvfb.sh)
+endif()
+
+# ---- What was asked for is written, once, and said.
+add_test(NAME cli.run_writes_the_first_and_the_last_frame
+         COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper> -DSCENE=${small}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/last-frame
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_writes_the_last_frame.cmake)
+add_test(NAME cli.run_locks_its_output_folder_and_clears_leftovers
+         COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper> -DSCENE=${small}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/locked-folder
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_locks_the_output_folder.cmake)
+set_tests_properties(cli.run_writes_the_first_and_the_last_frame
+                     cli.run_locks_its_output_folder_and_clears_leftovers
+                     PROPERTIES ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}")
+# Any exception, not only viper::Error, ends in one message. (Not under the sanitizers, whose
+# shadow memory needs more address space than the limit this test sets.)
+if(NOT VIPER_SANITIZE)
+  add_test(NAME cli.run_out_of_memory_ends_with_a_message
+           COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper> -DSCENE=${small}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/out-of-memory
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_out_of_memory.cmake)
+endif()

@@ -4,12 +4,14 @@
 // subcommands are in libcompute/cli.
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "libcompute/cli/option_checks.hpp"
 #include "libcompute/cli/simulation.hpp"
 #include "libcompute/cli/subcommands.hpp"
 #include "libcompute/runtime/error.hpp"
@@ -28,7 +30,7 @@ struct ViewOptions : SimulationChoices {
     std::string scene;  // empty: the embedded default scene
     std::uint64_t frames = 0;
     std::string screenshot;
-    std::string size = "1280x720";
+    std::optional<std::string> size;  // default: kDefaultSize, shrunk to fit the screen
     std::string effects = "shadows,environment,texture,planes,overlay,halo,fluid";
     std::string stereo = "off";
     std::string device;
@@ -38,18 +40,51 @@ struct ViewOptions : SimulationChoices {
     bool paused = false;
 };
 
+constexpr std::pair<int, int> kDefaultSize{1280, 720};
+
+// "1280x720" (or 1280X720): two whole numbers ≥ 1 that fit an int.
 std::pair<int, int> parse_size(const std::string& text) {
-    int width = 0, height = 0;
-    char separator = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d", &width, &separator, &height) != 3 ||
-        (separator != 'x' && separator != 'X') || width <= 0 || height <= 0)
-        throw Error("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1280x720");
+    const auto refuse = [&text] {
+        return Error("--size '" + text + "': expected WIDTHxHEIGHT in pixels, e.g. 1280x720");
+    };
+    const auto separator = text.find_first_of("xX");
+    if (separator == std::string::npos)
+        throw refuse();
+    const auto whole_number = [&](std::size_t begin, std::size_t end) {
+        int value = 0;
+        const char* first = text.data() + begin;
+        const char* last = text.data() + end;
+        const auto [stop, error] = std::from_chars(first, last, value);
+        if (begin == end || *first == '-' || *first == '+' || error != std::errc{} ||
+            stop != last || value <= 0)
+            throw refuse();
+        return value;
+    };
+    return {whole_number(0, separator), whole_number(separator + 1, text.size())};
+}
+
+// The window's size: --size, refused when larger than the display and its OpenGL draw (rather
+// than a raw X error); without --size the default, shrunk to the screen for a visible window.
+std::pair<int, int> choose_size(const ViewOptions& options, bool visible) {
+    if (!options.size) {
+        const viewer::WindowSizeLimit limit = viewer::window_size_limit(visible);
+        return {std::min(kDefaultSize.first, limit.width),
+                std::min(kDefaultSize.second, limit.height)};
+    }
+    const auto [width, height] = parse_size(*options.size);
+    try {
+        viewer::check_window_size({.width = width, .height = height, .visible = visible});
+    } catch (const Error& error) {
+        throw Error("--size " + *options.size + ": " + error.what() +
+                    (visible ? "; headless (--frames N) windows need not fit the screen" : ""));
+    }
     return {width, height};
 }
 
 void view(const ViewOptions& options) {
-    const auto [width, height] = parse_size(options.size);
     const bool headless = options.frames > 0;
+    if (options.size)
+        parse_size(*options.size);  // a malformed size before anything is loaded
 
     viewer::ViewerOptions viewer_options;
     viewer_options.settings.effects = viewer::parse_effects(options.effects);
@@ -61,8 +96,6 @@ void view(const ViewOptions& options) {
     viewer_options.screenshot = options.screenshot;
     viewer_options.start_simulation = !options.paused;
     viewer_options.present = !headless;
-    viewer_options.width = headless ? width : 0;
-    viewer_options.height = headless ? height : 0;
 
     scene::Scene loaded =
         options.scene.empty() ? scene::load_default_scene() : scene::load_scene(options.scene);
@@ -73,6 +106,9 @@ void view(const ViewOptions& options) {
         viewer::sky_box_face_paths(options.sky_box);  // a missing face before anything is built
 
     // The window first: without a display there is no point in building the simulation.
+    const auto [width, height] = choose_size(options, !headless);
+    viewer_options.width = headless ? width : 0;
+    viewer_options.height = headless ? height : 0;
     viewer::Window window({.width = width,
                            .height = height,
                            .title = "viper — " + loaded.name,
@@ -87,14 +123,15 @@ void view(const ViewOptions& options) {
     std::cerr << "simulation: " << describe(plan) << "\n";
     const auto simulation = start_simulation(context, std::move(plan));
     Simulator& simulator = *simulation;
-    simulator.start_thread();
-
-    std::unique_ptr<viewer::Input> input;
-    if (headless)
-        input = std::make_unique<viewer::DummyInput>();
-    else
-        input = std::make_unique<viewer::GlfwInput>(window);
+    // Whatever fails while the simulator's thread runs, the thread is stopped and its own
+    // failure, if any, reported before the error goes on to main.
     try {
+        simulator.start_thread();
+        std::unique_ptr<viewer::Input> input;
+        if (headless)
+            input = std::make_unique<viewer::DummyInput>();
+        else
+            input = std::make_unique<viewer::GlfwInput>(window);
         viewer::Viewer live(window, simulator, *input, viewer_options);
         live.run();
         const auto& stats = live.stats();
@@ -102,7 +139,7 @@ void view(const ViewOptions& options) {
     } catch (...) {
         try {
             simulator.stop();
-        } catch (const Error& error) {
+        } catch (const std::exception& error) {
             std::cerr << "simulator: " << error.what() << "\n";
         }
         throw;
@@ -119,10 +156,14 @@ void add_view_command(CLI::App& app) {
         "view", "Simulate a DEM or SPH scene and show it live (default: the embedded scene)");
     command->add_option("scene", options->scene, "Scene file (JSON, docs/scene-format.md)")
         ->check(CLI::ExistingFile);
-    command->add_option("--frames", options->frames,
-                        "Headless: render this many frames offscreen, then exit");
+    command
+        ->add_option("--frames", options->frames,
+                     "Headless: render this many frames offscreen, then exit")
+        ->check(count_in(0, kMaxCount));
     command->add_option("--screenshot", options->screenshot, "PNG of the last frame");
-    command->add_option("--size", options->size, "Image size WIDTHxHEIGHT (default 1280x720)");
+    command->add_option("--size", options->size,
+                        "Image size WIDTHxHEIGHT (default 1280x720, or the screen if smaller); at "
+                        "most what OpenGL draws, and for a window the screen");
     command->add_option("--effects", options->effects,
                         "all, none, or a list of shadows,environment,texture,planes,overlay,"
                         "ssao,halo,fluid (default: all but ssao)");
@@ -131,8 +172,10 @@ void add_view_command(CLI::App& app) {
     command->add_option("-d,--device", options->device, "OpenCL device for the simulation");
     command->add_option("--colour", options->colour,
                         "Colour by this attribute (magnitude for vectors), e.g. velocity");
-    command->add_option("--colour-min", options->colour_min, "Value shown blue (default 0)");
-    command->add_option("--colour-max", options->colour_max, "Value shown red (default 1)");
+    command->add_option("--colour-min", options->colour_min, "Value shown blue (default 0)")
+        ->check(finite_number());
+    command->add_option("--colour-max", options->colour_max, "Value shown red (default 1)")
+        ->check(finite_number());
     command->add_option("--sky-box", options->sky_box,
                         "Directory of six sky box faces px, nx, py, ny, pz, nz (or right, left, "
                         "top, bottom, front, back) .png/.jpg; default: the built-in sky");

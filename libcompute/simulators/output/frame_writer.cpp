@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/output/atomic_file.hpp"
 
 namespace viper::output {
 
@@ -41,7 +42,9 @@ class SeriesWriter final : public FrameWriter {
         : format_(format),
           directory_(std::move(directory)),
           scene_(std::move(scene)),
-          options_(std::move(options)) {
+          options_(std::move(options)),
+          lock_(directory_),
+          removed_leftovers_(remove_abandoned_temporaries(directory_)) {
         if (format_ == Format::Vtp) {
             pvd_ = read_pvd(pvd_path());
         }
@@ -89,6 +92,9 @@ class SeriesWriter final : public FrameWriter {
     std::filesystem::path series_path() const override {
         return format_ == Format::Vtp ? pvd_path() : std::filesystem::path{};
     }
+    const std::vector<std::filesystem::path>& removed_leftovers() const override {
+        return removed_leftovers_;
+    }
 
   private:
     std::filesystem::path pvd_path() const { return directory_ / (scene_ + ".pvd"); }
@@ -97,6 +103,8 @@ class SeriesWriter final : public FrameWriter {
     std::filesystem::path directory_;
     std::string scene_;
     WriterOptions options_;
+    DirectoryLock lock_;  // before anything reads or writes the folder
+    std::vector<std::filesystem::path> removed_leftovers_;
     std::vector<PvdEntry> pvd_;
 };
 

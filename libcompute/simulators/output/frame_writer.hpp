@@ -84,9 +84,15 @@ class FrameWriter {
     // The file that opens the whole series (vtp: <directory>/<scene>.pvd); empty for the other
     // formats, whose frames are opened as a numbered sequence.
     virtual std::filesystem::path series_path() const = 0;
+    // The temporaries of killed runs removed from the folder at the start (atomic_file.hpp).
+    virtual const std::vector<std::filesystem::path>& removed_leftovers() const = 0;
 };
 
-// Creates `directory` if needed (Error naming it otherwise). `scene_name` is made safe for file
+// Creates `directory` if needed (Error naming it otherwise) and keeps it locked while the writer
+// lives (DirectoryLock, atomic_file.hpp): a second writer of the same folder, in this process or
+// another, is refused naming the process that writes it, so two runs never interleave their
+// frames or their .pvd. With the lock held it removes the "*.tmp-<pid>" files that runs killed
+// mid-write left there (those of running processes stay). `scene_name` is made safe for file
 // names (characters other than letters, digits, '-', '_' and '.' become '_'). The vtp writer
 // keeps <directory>/<scene>.pvd current after every frame; it starts from the entries of an
 // existing .pvd, so a run resumed from a checkpoint extends the series (a frame of a step

@@ -263,6 +263,33 @@ TEST(FrameWriter, AFileInTheWayOfTheDirectoryIsAnError) {
                 ThrowsMessage<Error>(HasSubstr((dir / "file").string())));
 }
 
+TEST(FrameWriter, KeepsItsFolderToItselfWhileItLives) {
+    TemporaryDirectory dir("writer_lock");
+    {
+        const auto writer = make_writer(Format::Vtp, dir.path(), "pour");
+        EXPECT_TRUE(std::filesystem::exists(dir / ".viper.lock"));
+        // Any second writer of the folder, of any format, would interleave frames and .pvd.
+        EXPECT_THAT([&] { make_writer(Format::Csv, dir.path(), "other"); },
+                    ThrowsMessage<Error>(HasSubstr("output folder '" + dir.path().string() +
+                                                   "' is in use by process")));
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / ".viper.lock"));
+    EXPECT_NO_THROW(make_writer(Format::Csv, dir.path(), "other"));
+}
+
+TEST(FrameWriter, RemovesTheTemporariesOfKilledRunsAtTheStart) {
+    TemporaryDirectory dir("writer_leftovers");
+    // 999999999 is above Linux's largest pid_max (2^22): that process has ended. Pid 1 runs.
+    const auto ended = dir / "pour_00000100.vtp.tmp-999999999";
+    const auto running = dir / "pour_00000200.vtp.tmp-1";
+    std::ofstream(ended) << "torn";
+    std::ofstream(running) << "being written";
+    const auto writer = make_writer(Format::Vtp, dir.path(), "pour");
+    EXPECT_THAT(writer->removed_leftovers(), ElementsAre(ended));
+    EXPECT_FALSE(std::filesystem::exists(ended));
+    EXPECT_TRUE(std::filesystem::exists(running));
+}
+
 // ---- LAMMPS dump ----
 
 TEST(LammpsDump, HasTheItemsOvitoReads) {
