@@ -344,6 +344,8 @@ void run(const RunOptions& options) {
                     std::to_string(plan.resumed.step) + " would pass step " +
                     std::to_string(kMaxCount) + ", the last the clock counts exactly");
     const auto removed = remove_leftovers(outputs);
+    if (outputs.writer && !outputs.writer->lock_unavailable().empty())
+        std::cerr << "warning: " << outputs.writer->lock_unavailable() << "\n";
     if (!options.quiet) {
         note_outputs(outputs, removed, plan.resumed.step, steps);
         print_preamble(plan.data_sets.active(), plan.simulator);

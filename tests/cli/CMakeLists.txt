@@ -204,6 +204,9 @@ viper_cli_refusal(run_refuses_every_0_with_out
   "run ${small} --steps 1 --every 0 --out ${CMAKE_CURRENT_BINARY_DIR}/refused-every-0"
   "^viper: error: --every 0 with --out [^\n]*refused-every-0: --every 0 writes no frames"
   NOT_CREATED ${CMAKE_CURRENT_BINARY_DIR}/refused-every-0)
+# (CLI11 itself refuses an empty value.)
+viper_cli_refusal(run_refuses_an_unnamed_frame_folder "run ${small} --steps 1 --every 5 --out ''"
+  "^viper: error: --out: 1 required TEXT missing")
 viper_cli_refusal(run_refuses_every_without_a_folder "run ${small} --steps 1 --every 5"
   "^viper: error: --every 5: frames need a folder: add --out DIR")
 viper_cli_refusal(run_refuses_format_without_frames "run ${small} --steps 1 --format csv"

@@ -254,6 +254,14 @@ DirectoryLock::DirectoryLock(const std::filesystem::path& folder)
             const int error_number = errno;
             const long owner = error_number == EWOULDBLOCK ? lock_owner(descriptor) : 0;
             ::close(descriptor);
+            if (error_number == ENOLCK || error_number == EOPNOTSUPP || error_number == ENOSYS) {
+                // Nobody can hold a lock here: the file is only litter.
+                ::unlink(path_.c_str());
+                unavailable_ = "the file system of '" + folder.string() +
+                               "' has no locks (flock: " + std::strerror(error_number) +
+                               "): a second run into it would not be refused";
+                return;
+            }
             if (error_number != EWOULDBLOCK)
                 throw failure("cannot flock", error_number);
             throw folder_in_use(folder, path_, owner);
@@ -277,6 +285,9 @@ DirectoryLock::DirectoryLock(const std::filesystem::path& folder)
     }
     throw Error("cannot lock output folder '" + folder.string() + "': " + path_.string() +
                 " keeps being replaced");
+#else
+    unavailable_ = "folders are locked only on POSIX systems: a second run into '" +
+                   folder.string() + "' would not be refused";
 #endif
 }
 

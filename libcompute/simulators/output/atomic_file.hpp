@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -39,8 +40,10 @@ std::vector<std::filesystem::path> remove_abandoned_temporaries(const std::files
 // An advisory lock on an output folder for as long as the object lives: flock(2) on
 // <folder>/.viper.lock, a file holding the owner's process id. A second writer, in this process
 // or another, is refused with an Error naming the owner's pid and command line; the lock ends
-// with its process, however that ends, and the file is removed on release. (POSIX; on other
-// systems no lock is taken.)
+// with its process, however that ends, and the file is removed on release. On a file system
+// without locks (flock fails with ENOLCK, EOPNOTSUPP or ENOSYS) the folder is written unlocked
+// and unavailable() says why, for the caller to warn. (POSIX; on other systems no lock is
+// taken, and unavailable() says so.)
 class DirectoryLock {
   public:
     explicit DirectoryLock(const std::filesystem::path& folder);
@@ -50,10 +53,13 @@ class DirectoryLock {
 
     static constexpr std::string_view kFileName = ".viper.lock";
     const std::filesystem::path& path() const { return path_; }
+    // Empty while the lock is held; else why the folder could not be locked.
+    const std::string& unavailable() const { return unavailable_; }
 
   private:
     std::filesystem::path path_;
     int descriptor_ = -1;
+    std::string unavailable_;
 };
 
 }  // namespace viper::output

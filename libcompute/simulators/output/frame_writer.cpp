@@ -95,6 +95,7 @@ class SeriesWriter final : public FrameWriter {
     const std::vector<std::filesystem::path>& removed_leftovers() const override {
         return removed_leftovers_;
     }
+    const std::string& lock_unavailable() const override { return lock_.unavailable(); }
 
   private:
     std::filesystem::path pvd_path() const { return directory_ / (scene_ + ".pvd"); }

@@ -86,6 +86,8 @@ class FrameWriter {
     virtual std::filesystem::path series_path() const = 0;
     // The temporaries of killed runs removed from the folder at the start (atomic_file.hpp).
     virtual const std::vector<std::filesystem::path>& removed_leftovers() const = 0;
+    // Empty while the folder is locked; else why it could not be (DirectoryLock::unavailable).
+    virtual const std::string& lock_unavailable() const = 0;
 };
 
 // Creates `directory` if needed (Error naming it otherwise) and keeps it locked while the writer

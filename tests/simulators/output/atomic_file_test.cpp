@@ -132,6 +132,7 @@ TEST(DirectoryLock, HoldsTheOwnersPidAndIsRemovedOnRelease) {
     {
         const DirectoryLock lock(dir.path());
         EXPECT_EQ(lock.path(), dir / ".viper.lock");
+        EXPECT_EQ(lock.unavailable(), "");  // held (the test folder's file system has locks)
         EXPECT_EQ(read_text(dir / ".viper.lock"), std::to_string(::getpid()) + "\n");
     }
     EXPECT_FALSE(std::filesystem::exists(dir / ".viper.lock"));
