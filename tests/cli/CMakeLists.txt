@@ -249,6 +249,10 @@ if(VIPER_BUILD_VIEWER)
     "^viper: error: --colour-max: nan: expected a finite number\n")
   viper_cli_refusal(view_refuses_a_size_beyond_int "view --frames 1 --size 99999999999x10"
     "^viper: error: --size '99999999999x10': expected WIDTHxHEIGHT in pixels, e.g. 1280x720")
+  viper_cli_refusal(view_refuses_a_screenshot_in_a_missing_folder
+    "view --frames 1 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/no-such-folder/view.png"
+    "^viper: error: --screenshot [^\n]*view.png: cannot write [^\n]*: folder '[^\n]*no-such-folder' does not exist"
+    NOT_CREATED ${CMAKE_CURRENT_BINARY_DIR}/no-such-folder)
   viper_cli_refusal(view_refuses_an_empty_size "view --frames 1 --size 0x10"
     "^viper: error: --size '0x10': expected WIDTHxHEIGHT")
   # Beyond what OpenGL draws (Mesa llvmpipe under Xvfb: 16384), or for a window the screen

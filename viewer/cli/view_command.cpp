@@ -15,6 +15,7 @@
 #include "libcompute/cli/simulation.hpp"
 #include "libcompute/cli/subcommands.hpp"
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/output/atomic_file.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
 #include "viewer/input.hpp"
 #include "viewer/sky_box.hpp"
@@ -85,6 +86,13 @@ void view(const ViewOptions& options) {
     const bool headless = options.frames > 0;
     if (options.size)
         parse_size(*options.size);  // a malformed size before anything is loaded
+    if (!options.screenshot.empty()) {
+        try {  // an unwritable path before the frames, not after them
+            output::check_writable(options.screenshot);
+        } catch (const Error& error) {
+            throw Error("--screenshot " + options.screenshot + ": " + error.what());
+        }
+    }
 
     viewer::ViewerOptions viewer_options;
     viewer_options.settings.effects = viewer::parse_effects(options.effects);
