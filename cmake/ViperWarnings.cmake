@@ -11,6 +11,13 @@ if(VIPER_SANITIZE)
   target_link_options(viper_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Under the sanitizers every executable (tests, tools and `viper` itself, which the CLI tests
+# run) gets the same run-time options and third-party leak suppressions:
+# cmake/sanitizer_defaults.cpp.
 function(viper_set_warnings target)
   target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:viper_build_flags>)
+  get_target_property(type ${target} TYPE)
+  if(VIPER_SANITIZE AND type STREQUAL "EXECUTABLE")
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/sanitizer_defaults.cpp)
+  endif()
 endfunction()

@@ -5,7 +5,7 @@ include(GoogleTest)
 
 # PoCL caches compiled kernels; keep that cache inside the build tree (docs/building.md).
 # (One variable only: a list here would be split into separate test properties. Sanitizer
-# options are compiled into the tests, see support/sanitizer_defaults.cpp.)
+# options are compiled into every executable, see cmake/sanitizer_defaults.cpp.)
 set(VIPER_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache")
 
 # How a GoogleTest executable is compiled and registered; every test executable goes through
@@ -40,7 +40,7 @@ function(viper_add_test_folder name folder)
   if(NOT sources)
     return()
   endif()
-  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/sanitizer_defaults.cpp)
+  add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE viper::simulators GTest::gtest GTest::gmock GTest::gtest_main
                         ${arg_UNPARSED_ARGUMENTS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 # The viewer's tests read back pixels of frames rendered offscreen by Mesa llvmpipe under a
 # private Xvfb (with_xvfb.sh, used as the tests' launcher for discovery and runs alike).
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(viewer_tests ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/../support/sanitizer_defaults.cpp)
+add_executable(viewer_tests ${sources})
 target_link_libraries(viewer_tests PRIVATE viper::viewer viper::simulators GTest::gtest
                       GTest::gtest_main)
 target_include_directories(viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

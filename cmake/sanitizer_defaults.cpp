@@ -1,5 +1,6 @@
 // sanitizer_defaults.cpp — options the sanitizer runtimes read at start-up, linked into every
-// test executable so the tests behave the same under ctest, a shell or a debugger.
+// executable of a sanitizer build (viper_set_warnings, cmake/ViperWarnings.cmake) so that the
+// tests and `viper` behave the same under ctest, a shell or a debugger.
 //
 // Only third-party allocations that live for the whole process are suppressed: the OpenCL ICD
 // loader and PoCL (with its LLVM) keep global state they never free. viper's own code is never
