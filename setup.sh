@@ -14,19 +14,21 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-# Debian packages the build, the tests and the viper command need (docs/building.md).
+# Debian packages the build and the viper command need (docs/building.md).
 PACKAGES=(
   cmake ninja-build g++ git pkg-config
   pocl-opencl-icd ocl-icd-opencl-dev opencl-clhpp-headers opencl-c-headers clinfo
-  libgtest-dev libgmock-dev libbenchmark-dev python3-pyopencl
+  libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libglfw3-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
   libglew-dev libstb-dev libgl-dev libgl1-mesa-dri xvfb xauth
-  clang libclang-rt-14-dev
 )
+# ... and only the test command: the pyopencl worked example (docs/kernels.md) and the fuzzers.
+TEST_PACKAGES=(python3-pyopencl clang libclang-rt-14-dev)
 
+# install_deps PACKAGE...: apt-get install those not installed yet.
 install_deps() {
   local missing=()
-  for package in "${PACKAGES[@]}"; do
+  for package in "$@"; do
     if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$package")
     fi
@@ -62,20 +64,20 @@ command="${1:-run}"
 shift || true
 case "$command" in
   deps)
-    install_deps
+    install_deps "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"
     ;;
   build)
-    install_deps
+    install_deps "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"
     build "${1:-release}"
     ;;
   run)
-    install_deps
+    install_deps "${PACKAGES[@]}"
     build release viper  # the tests and benchmarks are the test command's to build
     if [ $# -eq 0 ]; then set -- run; fi
     exec build/release/bin/viper "$@"
     ;;
   test)
-    install_deps
+    install_deps "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"
     build ci
     ctest --preset ci
     build asan
