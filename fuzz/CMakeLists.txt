@@ -120,3 +120,8 @@ viper_add_fuzzer(checkpoint checkpoint_fuzzer.cpp ${checkpoint_seeds}
 # A small text parser: a short run is enough to cover it.
 viper_add_fuzzer(pvd pvd_fuzzer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/corpus/pvd
                  DICT ${CMAKE_CURRENT_SOURCE_DIR}/dictionaries/pvd.dict SECONDS 20)
+
+# The from_file generator's reader of LAMMPS data and dump files, extended XYZ and CSV: the
+# first byte of an input picks the format (particle_file_fuzzer.cpp).
+viper_add_fuzzer(particle_files particle_file_fuzzer.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/particle_files SECONDS 30)
