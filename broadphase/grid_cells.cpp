@@ -25,6 +25,19 @@ vp_grid_params grid_layout(std::uint32_t particle_count, const BroadphaseSetting
     const float extent[3] = {settings.bounds_max.x - settings.bounds_min.x,
                              settings.bounds_max.y - settings.bounds_min.y,
                              settings.bounds_max.z - settings.bounds_min.z};
+    // An infinite extent (bounds beyond ±3.4e38, or a difference that overflows) has no cell
+    // count: refuse it here rather than let the radix sort see 64-bit keys.
+    for (int a = 0; a < 3; ++a)
+        if (!std::isfinite(extent[a]) || !std::isfinite(cell))
+            throw Error(std::string(method) + ": the bounds (" +
+                        std::to_string(settings.bounds_min.x) + ", " +
+                        std::to_string(settings.bounds_min.y) + ", " +
+                        std::to_string(settings.bounds_min.z) + ") – (" +
+                        std::to_string(settings.bounds_max.x) + ", " +
+                        std::to_string(settings.bounds_max.y) + ", " +
+                        std::to_string(settings.bounds_max.z) + ") and radius " +
+                        std::to_string(settings.max_radius) +
+                        " do not give a finite grid in 32-bit floats (extents up to 3.4e38 fit)");
     std::uint64_t cells[3];
     for (;;) {
         for (int a = 0; a < 3; ++a)

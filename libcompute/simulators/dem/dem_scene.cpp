@@ -6,18 +6,25 @@
 #include "libcompute/simulators/dem/dem_scene.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cfloat>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <set>
 #include <string_view>
 #include <tuple>
 #include <utility>
 
+#include "broadphase/grid_cells.hpp"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
+#include "libcompute/simulators/dem/dem_fast_step.hpp"
 #include "libcompute/simulators/labsphere/labsphere_scene.hpp"
 #include "libcompute/simulators/scene/contact_estimates.hpp"
+#include "libcompute/simulators/scene/progress.hpp"
+#include "libcompute/simulators/scene/scene_memory.hpp"
 
 namespace viper::dem {
 
@@ -71,6 +78,32 @@ void read_parameters(const JsonNode& node, StepParameters& p) {
     }
 }
 
+// The device keeps the domain and the broad-phase grid in 32-bit floats: corners and extents
+// beyond ±FLT_MAX would become infinite (and the grid's cell keys meaningless).
+void check_domain_range(const JsonNode& node, const Region& region) {
+    constexpr double kLargest = FLT_MAX;
+    for (const char* key : {"min", "max"}) {
+        const Double3& corner = std::string_view(key) == "min" ? region.min : region.max;
+        for (const double c : corner) {
+            if (std::abs(c) > kLargest) {
+                node.at(key).fail("coordinate " + text(c) +
+                                  " does not fit a 32-bit float, in which the device keeps the "
+                                  "domain and the broad-phase grid (coordinates must lie within "
+                                  "±3.40282e+38)");
+            }
+        }
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+        const double extent = region.max[axis] - region.min[axis];
+        if (!(static_cast<float>(extent) <= FLT_MAX)) {
+            node.at("max").fail("the domain's extent " + text(extent) + " along " +
+                                std::string(1, "xyz"[axis]) +
+                                " does not fit a 32-bit float, in which the broad-phase grid "
+                                "measures it (max − min must be at most 3.40282e+38)");
+        }
+    }
+}
+
 Region read_domain(const JsonNode& node) {
     node.check_keys({"min", "max", "walls", "wall_material"}, "domain");
     Region region{node.at("min").vec3(), node.at("max").vec3()};
@@ -80,6 +113,7 @@ Region read_domain(const JsonNode& node) {
                                 text(region.min) + ", max " + text(region.max) + ")");
         }
     }
+    check_domain_range(node, region);
     return region;
 }
 
@@ -239,16 +273,16 @@ struct SphereDefaults {
 
 scene::RadiusRange read_radius(const JsonNode& node) {
     if (node.is_number()) {
-        const double r = positive(node);
+        const double r = positive_float(node);
         return {r, r};
     }
     if (!node.is_object()) {
         node.fail("expected a number or {\"min\": r0, \"max\": r1}, got " + node.describe());
     }
     node.check_keys({"min", "max"}, "a radius range");
-    const double min = positive(node.at("min"));
+    const double min = positive_float(node.at("min"));
     const JsonNode max_node = node.at("max");
-    const double max = positive(max_node);
+    const double max = positive_float(max_node);
     if (max < min) {
         max_node.fail("must be >= min (" + text(min) + "), got " + max_node.describe());
     }
@@ -261,12 +295,79 @@ struct GeneratorInput {
     const JsonNode& generator;
     const SphereDefaults& defaults;
     const SceneDataSet& state;
+    const DataSet& data_set;
+    const std::string& group_name;  // the sphere ObjectGroup being filled
+    const scene::LoadOptions& options;
+    scene::ProgressThrottle& progress;
     std::uint64_t seed;
     // Independent streams of the seed (generators.hpp): radii, velocities, position jitter.
     Random& radius_random;
     Random& velocity_random;
     Random& jitter_random;
 };
+
+// ---- checks before placing: memory and masses ----
+
+// What the loader holds per sphere besides the data set while it builds a group: the Sphere,
+// the generator's centre, its copies for the overlap checks (read_group's list, state.balls and
+// the OverlapGrid's ball with its cell index).
+constexpr std::uint64_t kLoaderBytesPerSphere =
+    sizeof(Sphere) + sizeof(Double3) + 3 * sizeof(Ball) + sizeof(std::uint32_t);
+
+std::string count_text(double count) {
+    return count < 1e15 ? std::to_string(static_cast<std::uint64_t>(count)) : text(count);
+}
+
+// Refuses (at `blame`) `count` more spheres when they and those placed before would not fit the
+// host memory: checked before anything is allocated.
+void check_sphere_memory(const JsonNode& blame, double count, const GeneratorInput& in) {
+    const double total = count + static_cast<double>(in.state.balls.size());
+    const scene::ParticleCost cost = scene::particle_cost(in.data_set.group(in.group_name));
+    const scene::MemoryEstimate estimate =
+        scene::estimate_particles(cost, total, kLoaderBytesPerSphere);
+    const bool given = in.options.host_memory_limit != 0;
+    const std::uint64_t limit =
+        given ? in.options.host_memory_limit : scene::physical_memory_bytes();
+    const std::string reason = scene::host_shortfall(
+        estimate, limit,
+        given ? "the memory limit (LoadOptions::host_memory_limit)" : "physical memory");
+    if (reason.empty()) {
+        return;
+    }
+    const double per_sphere = static_cast<double>(estimate.host_bytes) / total;
+    blame.fail(count_text(count) + " spheres" +
+               (in.state.balls.empty()
+                    ? std::string()
+                    : " (and the " + std::to_string(in.state.balls.size()) + " placed before)") +
+               " need " + reason + " (about " + scene::text_bytes(per_sphere) +
+               " per sphere); about " +
+               count_text(std::floor(static_cast<double>(limit) / per_sphere)) + " fit in all");
+}
+
+// The data model stores masses as float and the kernels compute the moment of inertia
+// 2/5 m R² in float: both must be normal floats, or contacts divide by zero (or infinity).
+void check_sphere_mass(const JsonNode& blame, double radius, std::uint32_t material,
+                       const GeneratorInput& in) {
+    const double density = dem::material(in.data_set, material).density;
+    const double volume_factor = 4.0 / 3.0 * std::numbers::pi * density;  // m = factor R³
+    const double mass = volume_factor * radius * radius * radius;
+    const double inertia = 0.4 * mass * radius * radius;
+    constexpr double kSmallest = FLT_MIN;  // smallest normal float
+    constexpr double kLargest = FLT_MAX;
+    if (mass >= kSmallest && inertia >= kSmallest && mass <= kLargest && inertia <= kLargest) {
+        return;
+    }
+    const double r_low = std::max(std::cbrt(kSmallest / volume_factor),
+                                  std::pow(kSmallest / (0.4 * volume_factor), 0.2));
+    const double r_high = std::min(std::cbrt(kLargest / volume_factor),
+                                   std::pow(kLargest / (0.4 * volume_factor), 0.2));
+    blame.fail("radius " + text(radius) + " with material '" + in.state.materials[material] +
+               "' (density " + text(density) + ") gives a mass of " + text(mass) +
+               " kg and a moment of inertia of " + text(inertia) +
+               " kg·m², outside the range of a 32-bit float (masses are stored and inertias "
+               "computed in float); radii from " +
+               text(r_low) + " to " + text(r_high) + " work with this material");
+}
 
 Region read_region(const GeneratorInput& in) {
     const std::optional<Region>& domain = in.state.domain;
@@ -349,6 +450,8 @@ Sphere read_explicit_sphere(const JsonNode& node, const GeneratorInput& in) {
     }
     s.material =
         node.has("material") ? material_named(node.at("material"), in.state) : defaults.material;
+    check_sphere_mass(node.find("radius").value_or(in.group.find("radius").value_or(node)),
+                      s.radius, s.material, in);
     return s;
 }
 
@@ -363,6 +466,7 @@ struct Lattice {
     const char* jitter_factor_text;
     std::vector<Double3> (*centres)(const Region&, double spacing, double margin,
                                     std::size_t max_count);
+    double (*size)(const Region&, double spacing, double margin);  // without a max_count
 };
 
 std::vector<Sphere> place_lattice(const GeneratorInput& in, scene::GeneratorReport& report,
@@ -390,6 +494,16 @@ std::vector<Sphere> place_lattice(const GeneratorInput& in, scene::GeneratorRepo
         count = c->count();
     }
     const double margin = radius.max + jitter;
+    // The memory check, before anything is allocated: the spheres the lattice will make (the
+    // generator's own limit of kMaxGeneratedSpheres refuses larger lattices first).
+    const double size = lattice.size(region, spacing, margin);
+    const bool over_limit = size > static_cast<double>(scene::kMaxGeneratedSpheres) &&
+                            (!count || *count >= scene::kMaxGeneratedSpheres);
+    if (!over_limit) {
+        const auto spacing_node = generator.find("spacing");
+        check_sphere_memory(count ? generator.at("count") : spacing_node.value_or(generator),
+                            count ? std::min(static_cast<double>(*count), size) : size, in);
+    }
     const std::vector<Double3> centres = at_node(generator, [&] {
         return lattice.centres(region, spacing, margin,
                                count ? *count : scene::kMaxGeneratedSpheres);
@@ -412,12 +526,14 @@ std::vector<Sphere> place_lattice(const GeneratorInput& in, scene::GeneratorRepo
 }
 
 std::vector<Sphere> place_cubic_lattice(const GeneratorInput& in, scene::GeneratorReport& report) {
-    return place_lattice(in, report, {2.0, "2", scene::cubic_lattice});
+    return place_lattice(in, report, {2.0, "2", scene::cubic_lattice, scene::cubic_lattice_size});
 }
 
 std::vector<Sphere> place_hexagonal_close_packing(const GeneratorInput& in,
                                                   scene::GeneratorReport& report) {
-    return place_lattice(in, report, {2.0 * std::sqrt(3.0), "2√3", scene::hexagonal_close_packing});
+    return place_lattice(in, report,
+                         {2.0 * std::sqrt(3.0), "2√3", scene::hexagonal_close_packing,
+                          scene::hexagonal_close_packing_size});
 }
 
 // Random insertion around every sphere placed before (thesis §6.6); counts its own overlaps.
@@ -429,9 +545,17 @@ std::vector<Sphere> place_random_fill(const GeneratorInput& in, scene::Generator
     if (max_tries == 0) {
         generator.at("max_tries").fail("must be >= 1");
     }
+    if (count <= scene::kMaxGeneratedSpheres) {  // else random_fill refuses it
+        check_sphere_memory(generator.at("count"), static_cast<double>(count), in);
+    }
+    // Never deeper than the DEM's guard allows, never coincident (generators.hpp).
+    in.progress.set_requested(count);
+    scene::FillOptions options;
+    options.max_overlap_ratio = overlap_limit();
+    options.on_placed = [&](std::size_t placed) { in.progress.update(placed); };
     scene::FillResult fill = at_node(generator, [&] {
         return scene::random_fill(region, count, *in.defaults.radius, max_tries, in.seed,
-                                  in.state.balls);
+                                  in.state.balls, options);
     });
     report.requested = count;
     report.placed_with_overlap = fill.placed_with_overlap;
@@ -455,8 +579,10 @@ const std::vector<std::string> kSphereKeys = {"position",         "radius",     
                                               "angular_velocity", "orientation", "material"};
 
 std::vector<Sphere> place_list(const GeneratorInput& in, scene::GeneratorReport& report) {
+    const JsonNode list = in.generator.at("spheres");
+    check_sphere_memory(list, static_cast<double>(list.size()), in);
     std::vector<Sphere> spheres;
-    for (const JsonNode& entry : in.generator.at("spheres").elements()) {
+    for (const JsonNode& entry : list.elements()) {
         entry.check_keys(kSphereKeys, "a sphere");
         spheres.push_back(read_explicit_sphere(entry, in));
     }
@@ -477,6 +603,9 @@ struct Generator {
     // others' are counted afterwards, against everything placed before.
     bool counts_own_overlaps = false;
     std::string_view overlap_advice = {};  // appended to the overlap warning
+    // The user gives the positions ("separate": true may push deep overlaps apart); the other
+    // generators never make deep overlaps among their own spheres.
+    bool explicit_positions = false;
     std::vector<Sphere> (*place)(const GeneratorInput&, scene::GeneratorReport&) = nullptr;
 };
 
@@ -498,9 +627,13 @@ const Generator kGenerators[] = {
      .place = place_random_fill},
     // A sphere's keys at the top level (velocity and angular_velocity are common keys).
     {.type = "single",
-     .keys = {"position", "radius", "orientation", "material"},
+     .keys = {"position", "radius", "orientation", "material", "separate"},
+     .explicit_positions = true,
      .place = place_single},
-    {.type = "list", .keys = {"spheres"}, .place = place_list},
+    {.type = "list",
+     .keys = {"spheres", "separate"},
+     .explicit_positions = true,
+     .place = place_list},
 };
 
 // The generator `type_node` names; else an error listing the valid types.
@@ -516,35 +649,145 @@ const Generator& generator_named(const JsonNode& type_node) {
     type_node.fail("unknown generator type '" + type + "' (valid: " + join(types) + ")");
 }
 
-// Overlaps of `added` with `existing` and with each other, above a relative tolerance that
-// ignores the rounding of spheres that touch exactly (lattices at spacing 2R).
-std::pair<std::size_t, double> count_overlaps(const std::vector<Ball>& existing,
-                                              const std::vector<Ball>& added) {
-    double max_radius = 0;
-    for (const auto* list : {&existing, &added}) {
-        for (const Ball& b : *list) {
-            max_radius = std::max(max_radius, b.radius);
+// ---- overlaps of the new spheres ----
+
+// "datasets[0].groups[1].generator.spheres[3]", "datasets[0].groups[0] (sphere 12)": the sphere
+// `index` of state.balls (or of the group being placed, whose source is already listed).
+std::string sphere_label(const SceneDataSet& state, std::size_t index) {
+    const auto after = std::upper_bound(
+        state.ball_sources.begin(), state.ball_sources.end(), index,
+        [](std::size_t i, const SceneDataSet::BallSource& source) { return i < source.first; });
+    if (after == state.ball_sources.begin()) {
+        return "sphere " + std::to_string(index);
+    }
+    const SceneDataSet::BallSource& source = *(after - 1);
+    const std::string k = std::to_string(index - source.first);
+    if (source.type == "list") {
+        return source.path + ".generator.spheres[" + k + "]";
+    }
+    if (source.type == "single") {
+        return source.path + ".generator";
+    }
+    return source.path + " (sphere " + k + ")";
+}
+
+bool within_overlap_limit(const scene::OverlapGrid::Contact& contact) {
+    return !contact.coincident && contact.ratio <= overlap_limit();
+}
+
+bool inside(const std::optional<Region>& domain, const Ball& b) {
+    if (!domain) {
+        return true;
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+        if (b.centre[axis] - b.radius < domain->min[axis] ||
+            b.centre[axis] + b.radius > domain->max[axis]) {
+            return false;
         }
     }
-    if (added.empty() || max_radius == 0) {
-        return {0, 0.0};
+    return true;
+}
+
+// "separate": true — pushes `b` radially away from the sphere it overlaps most until they
+// touch (a coincident pair along a random direction of the group's seed), again while it
+// overlaps another beyond the limit.
+Ball separated(const scene::OverlapGrid& grid, Ball b, const GeneratorInput& in,
+               const std::string& label) {
+    constexpr int kMaxMoves = 64;
+    for (int move = 0; move < kMaxMoves; ++move) {
+        const scene::OverlapGrid::Contact contact = grid.deepest(b);
+        if (within_overlap_limit(contact)) {
+            if (!inside(in.state.domain, b)) {
+                break;
+            }
+            return b;
+        }
+        const Ball& other = grid.ball(contact.index);
+        Double3 d{b.centre[0] - other.centre[0], b.centre[1] - other.centre[1],
+                  b.centre[2] - other.centre[2]};
+        double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        while (contact.coincident || !(length > 1e-9 * b.radius)) {
+            for (double& c : d) {
+                c = in.jitter_random.uniform(-1, 1);
+            }
+            length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            if (length > 0.1 && length <= 1) {
+                break;
+            }
+        }
+        for (int axis = 0; axis < 3; ++axis) {
+            b.centre[axis] = other.centre[axis] + d[axis] / length * (b.radius + other.radius);
+        }
+    }
+    throw scene::InputError(
+        in.group.source() + ": " + label + ": could not be separated from its neighbours" +
+        (in.state.domain ? " inside the domain" : "") + " (\"separate\" moves a sphere at most " +
+        std::to_string(kMaxMoves) + " times); give it another position");
+}
+
+struct OverlapCount {
+    std::size_t count = 0;  // spheres overlapping one placed before them
+    double worst = 0;       // the largest overlap (length units)
+};
+
+// The new spheres against those placed before and each other. Coincident spheres and overlaps
+// deeper than overlap_limit() are refused naming both spheres, or — explicit positions with
+// "separate": true — pushed apart. Shallower overlaps are counted for the warning when
+// `count_them`, above a relative tolerance that ignores the rounding of spheres that touch
+// exactly (lattices at spacing 2R). O(n) with the hash grid.
+OverlapCount check_overlaps(const GeneratorInput& in, const Generator& kind, bool separate,
+                            std::vector<Sphere>& spheres) {
+    double max_radius = 0;
+    for (const Ball& b : in.state.balls) {
+        max_radius = std::max(max_radius, b.radius);
+    }
+    for (const Sphere& s : spheres) {
+        max_radius = std::max(max_radius, s.radius);
+    }
+    OverlapCount result;
+    if (spheres.empty() || max_radius == 0) {
+        return result;
     }
     scene::OverlapGrid grid(max_radius);
-    for (const Ball& b : existing) {
+    for (const Ball& b : in.state.balls) {
         grid.insert(b);
     }
     const double tolerance = 1e-9 * max_radius;
-    std::size_t count = 0;
-    double worst = 0;
-    for (const Ball& b : added) {
-        const double overlap = grid.max_overlap(b);
-        if (overlap > tolerance) {
-            ++count;
-            worst = std::max(worst, overlap);
+    for (std::size_t i = 0; i < spheres.size(); ++i) {
+        Ball b{spheres[i].position, spheres[i].radius};
+        const scene::OverlapGrid::Contact contact = grid.deepest(b);
+        if (!within_overlap_limit(contact)) {
+            const std::string label = sphere_label(in.state, in.state.balls.size() + i);
+            if (!separate) {
+                const std::string other = sphere_label(in.state, contact.index);
+                const std::string advice =
+                    kind.explicit_positions
+                        ? "; move it, or set \"separate\": true in " + in.group.path() +
+                              ".generator to push such spheres apart"
+                        : "; move the generator's region away from the spheres placed before";
+                throw scene::InputError(
+                    in.group.source() + ": " + label + ": " +
+                    (contact.coincident
+                         ? "coincides with " + other + " (both at " + text(b.centre) + ")"
+                         : "overlaps " + other + " by " + text(contact.ratio) +
+                               " of the smaller radius, more than the limit of " +
+                               text(overlap_limit()) +
+                               " (the DEM's overlap guard would stop the first step)") +
+                    advice);
+            }
+            b = separated(grid, b, in, label);
+            spheres[i].position = b.centre;
+        }
+        if (!kind.counts_own_overlaps) {
+            const double overlap = grid.max_overlap(b);
+            if (overlap > tolerance) {
+                ++result.count;
+                result.worst = std::max(result.worst, overlap);
+            }
         }
         grid.insert(b);
     }
-    return {count, worst};
+    return result;
 }
 
 // ---- groups ----
@@ -568,7 +811,8 @@ std::string sphere_group(const JsonNode& node, DataSet& data_set) {
     return group;
 }
 
-void read_group(const JsonNode& node, DataSet& data_set, SceneDataSet& state, scene::Scene& scene) {
+void read_group(const JsonNode& node, DataSet& data_set, SceneDataSet& state, scene::Scene& scene,
+                const scene::LoadOptions& options) {
     node.check_keys({"name", "material", "radius", "generator"}, "a group");
     const std::string group = sphere_group(node, data_set);
 
@@ -604,23 +848,38 @@ void read_group(const JsonNode& node, DataSet& data_set, SceneDataSet& state, sc
     if (kind.needs_group_radius && !defaults.radius) {
         node.at("radius");  // throws "missing required key 'radius'"
     }
-    const GeneratorInput input{node, generator,     defaults,        state,
-                               seed, radius_random, velocity_random, jitter_random};
-    const std::vector<Sphere> spheres = kind.place(input, report);
+    const bool separate = generator.has("separate") && generator.at("separate").boolean();
+    scene::ProgressThrottle progress(options.progress, node.path(), 0);
+    const GeneratorInput input{node,     generator,     defaults,        state,
+                               data_set, group,         options,         progress,
+                               seed,     radius_random, velocity_random, jitter_random};
+    if (defaults.radius) {  // the extremes of the group's radii with its material
+        const JsonNode radius = node.at("radius");
+        for (const double r : {defaults.radius->min, defaults.radius->largest()}) {
+            check_sphere_mass(radius, r, defaults.material, input);
+        }
+    }
+    std::vector<Sphere> spheres = kind.place(input, report);
 
-    std::vector<Ball> balls;
-    balls.reserve(spheres.size());
-    for (const Sphere& s : spheres) {
-        balls.push_back({s.position, s.radius});
-    }
+    state.ball_sources.push_back({state.balls.size(), node.path(), std::string(kind.type)});
+    const OverlapCount overlaps = check_overlaps(input, kind, separate, spheres);
     if (!kind.counts_own_overlaps) {
-        std::tie(report.placed_with_overlap, report.max_overlap) =
-            count_overlaps(state.balls, balls);
+        report.placed_with_overlap = overlaps.count;
+        report.max_overlap = overlaps.worst;
     }
-    for (const Sphere& s : spheres) {
+    state.balls.reserve(state.balls.size() + spheres.size());
+    if (!kind.counts_own_overlaps) {  // random_fill reported while it placed its spheres
+        progress.set_requested(spheres.size());
+    }
+    for (std::size_t i = 0; i < spheres.size(); ++i) {
+        const Sphere& s = spheres[i];
         at_node(node, [&] { return add_sphere(data_set, s, group); });
+        state.balls.push_back({s.position, s.radius});
+        if (!kind.counts_own_overlaps) {
+            progress.update(i + 1);
+        }
     }
-    state.balls.insert(state.balls.end(), balls.begin(), balls.end());
+    progress.finish(spheres.size());
     report.placed = spheres.size();
     if (report.placed_with_overlap > 0) {
         scene.warnings.push_back(
@@ -633,6 +892,40 @@ void read_group(const JsonNode& node, DataSet& data_set, SceneDataSet& state, sc
 }
 
 // ---- checks after building ----
+
+// The broad phase lays a grid of cells of the largest diameter over the domain (grid_layout,
+// coarser past 2^24 cells) and radix-sorts the particles by cell key: the layout must be finite
+// and its keys must fit the sort's 32 bits.
+void check_grid(const JsonNode& entry, const SceneDataSet& state) {
+    const auto domain_node = entry.find("domain");
+    if (!state.domain || !domain_node || state.balls.empty()) {
+        return;
+    }
+    double max_radius = 0;
+    for (const Ball& b : state.balls) {
+        max_radius = std::max(max_radius, b.radius);
+    }
+    const Region& domain = *state.domain;
+    BroadphaseSettings settings;
+    settings.max_radius = static_cast<float>(max_radius);
+    settings.bounds_min = {static_cast<float>(domain.min[0]), static_cast<float>(domain.min[1]),
+                           static_cast<float>(domain.min[2])};
+    settings.bounds_max = {static_cast<float>(domain.max[0]), static_cast<float>(domain.max[1]),
+                           static_cast<float>(domain.max[2])};
+    const vp_grid_params grid = at_node(*domain_node, [&] {
+        return grid_layout(static_cast<std::uint32_t>(state.balls.size()), settings,
+                           "the broad phase");
+    });
+    const std::uint64_t cells = std::uint64_t{grid.cells_x} * grid.cells_y * grid.cells_z;
+    const int key_bits = std::bit_width(cells - 1);
+    if (!std::isfinite(grid.cell_size) || key_bits > 32) {
+        domain_node->at("max").fail(
+            "the broad-phase grid over the domain " + text(domain.min) + " – " + text(domain.max) +
+            " would need " + std::to_string(grid.cells_x) + " × " + std::to_string(grid.cells_y) +
+            " × " + std::to_string(grid.cells_z) + " cells, keys of " + std::to_string(key_bits) +
+            " bits, more than the 32 its sort handles; use a domain closer to the spheres");
+    }
+}
 
 void check_time_step(DataSet& data_set, const SceneDataSet& state, scene::Scene& scene) {
     const double dt = data_set.parameters().as<float>("dt");
@@ -665,7 +958,16 @@ void check_time_step(DataSet& data_set, const SceneDataSet& state, scene::Scene&
         if (!(pair.stiffness > 0)) {
             return;
         }
-        const double t_c = scene::contact_time(pair.stiffness, pair.normal_damping, m_eff);
+        double t_c = 0;
+        try {
+            t_c = scene::contact_time(pair.stiffness, pair.normal_damping, m_eff);
+        } catch (const Error& error) {
+            throw scene::InputError(scene.source + ": " + state.path + " ('" + state.name +
+                                    "'): the contact of materials '" + state.materials[a] +
+                                    "' and '" + state.materials[b] + "'" + (wall ? " (wall)" : "") +
+                                    " for the lightest sphere (m = " + text(mass) +
+                                    " kg) cannot be estimated: " + error.what());
+        }
         if (t_c < worst.contact_time) {
             worst = {t_c, state.materials[a] + "–" + state.materials[b] + (wall ? " (wall)" : ""),
                      mass};
@@ -693,6 +995,10 @@ void check_time_step(DataSet& data_set, const SceneDataSet& state, scene::Scene&
 }
 
 }  // namespace
+
+double overlap_limit() {
+    return DemFastLimits{}.max_overlap_ratio;
+}
 
 DataSet read_new_data_set(const JsonNode& entry, SceneDataSet& state) {
     StepParameters parameters;
@@ -726,7 +1032,7 @@ void override_parameters(const JsonNode& node, DataSet& data_set) {
 }
 
 void read_data_set_sections(const JsonNode& entry, DataSet& data_set, SceneDataSet& state,
-                            scene::Scene& scene) {
+                            scene::Scene& scene, const scene::LoadOptions& options) {
     if (const auto materials = entry.find("materials")) {
         read_materials(*materials, data_set, state);
     }
@@ -738,15 +1044,18 @@ void read_data_set_sections(const JsonNode& entry, DataSet& data_set, SceneDataS
     }
     if (const auto groups = entry.find("groups")) {
         for (const JsonNode& group : groups->elements()) {
-            read_group(group, data_set, state, scene);
+            at_node(group, [&] { read_group(group, data_set, state, scene, options); });
         }
     }
     if (const auto labsphere = entry.find("labsphere")) {  // docs/labsphere.md
-        labsphere::read_labsphere_section(*labsphere, data_set,
-                                          [&](const JsonNode& owner, std::string_view key) {
-                                              return material_or_default(owner, key, state);
-                                          });
+        at_node(*labsphere, [&] {
+            labsphere::read_labsphere_section(*labsphere, data_set,
+                                              [&](const JsonNode& owner, std::string_view key) {
+                                                  return material_or_default(owner, key, state);
+                                              });
+        });
     }
+    check_grid(entry, state);
     check_time_step(data_set, state, scene);
 }
 

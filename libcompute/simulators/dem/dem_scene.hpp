@@ -30,7 +30,18 @@ struct SceneDataSet {
     std::vector<std::string> materials;  // names in index order
     std::optional<scene::Region> domain;
     std::vector<scene::Ball> balls;  // every sphere placed so far, for overlap checks
+    // Which group entry placed balls[first …]: for messages naming the spheres at fault.
+    struct BallSource {
+        std::size_t first = 0;
+        std::string path;  // "datasets[0].groups[1]"
+        std::string type;  // the generator type ("list": its spheres are "…spheres[k]")
+    };
+    std::vector<BallSource> ball_sources;
 };
+
+// The deepest overlap a scene may place two spheres with, ξ / min(R_i, R_j): the DEM's overlap
+// guard (DemFastLimits::max_overlap_ratio, docs/dem.md), which would stop the first step.
+double overlap_limit();
 
 // A data set without a base: made by make_dem_data_set from the entry's "parameters" and
 // "domain" (both optional); sets state.domain.
@@ -42,6 +53,6 @@ void override_parameters(const scene::JsonNode& parameters, DataSet& data_set);
 // The entry's "materials", the walls of its "domain", "planes", "groups" and "labsphere", then
 // the time-step check. Adds a GeneratorReport per group entry and any warnings to `scene`.
 void read_data_set_sections(const scene::JsonNode& entry, DataSet& data_set, SceneDataSet& state,
-                            scene::Scene& scene);
+                            scene::Scene& scene, const scene::LoadOptions& options = {});
 
 }  // namespace viper::dem

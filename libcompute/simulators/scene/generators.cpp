@@ -171,6 +171,25 @@ std::vector<Double3> hexagonal_close_packing(const Region& region, double distan
     return points;
 }
 
+double cubic_lattice_size(const Region& region, double spacing, double margin) {
+    const Double3 room = free_extent(region, margin);
+    if (!(spacing > 0) || room[0] < 0 || room[1] < 0 || room[2] < 0) {
+        return 0;
+    }
+    return points_along(room[0], spacing) * points_along(room[1], spacing) *
+           points_along(room[2], spacing);
+}
+
+double hexagonal_close_packing_size(const Region& region, double distance, double margin) {
+    const Double3 room = free_extent(region, margin);
+    if (!(distance > 0) || room[0] < 0 || room[1] < 0 || room[2] < 0) {
+        return 0;
+    }
+    return points_along(room[0], distance) *
+           points_along(room[1], distance * std::sqrt(2.0 / 3.0)) *
+           points_along(room[2], distance * std::sqrt(3.0) / 2);
+}
+
 // ---- OverlapGrid ----
 
 OverlapGrid::OverlapGrid(double max_radius) : cell_size_(std::max(2 * max_radius, 1e-300)) {}
@@ -233,10 +252,84 @@ double OverlapGrid::max_overlap(const Ball& ball, double stop_above) const {
     return worst;
 }
 
+OverlapGrid::Contact OverlapGrid::deepest(const Ball& ball) const {
+    Contact contact;
+    const auto centre_cell = cell(ball.centre);
+    for (std::int64_t a = -1; a <= 1; ++a) {
+        for (std::int64_t b = -1; b <= 1; ++b) {
+            for (std::int64_t c = -1; c <= 1; ++c) {
+                const auto found = cells_.find(
+                    cell_key({centre_cell[0] + a, centre_cell[1] + b, centre_cell[2] + c}));
+                if (found == cells_.end()) {
+                    continue;
+                }
+                for (const std::uint32_t index : found->second) {
+                    const Ball& other = balls_[index];
+                    const double dx = ball.centre[0] - other.centre[0];
+                    const double dy = ball.centre[1] - other.centre[1];
+                    const double dz = ball.centre[2] - other.centre[2];
+                    const double distance = std::sqrt(dx * dx + dy * dy + dz * dz);
+                    const double smaller = std::min(ball.radius, other.radius);
+                    const double ratio = (ball.radius + other.radius - distance) / smaller;
+                    if (distance <= 1e-9 * smaller) {
+                        contact.coincident = true;
+                    }
+                    if (ratio > contact.ratio) {
+                        contact.ratio = ratio;
+                        contact.index = index;
+                    }
+                }
+            }
+        }
+    }
+    return contact;
+}
+
 // ---- random fill ----
 
+namespace {
+
+bool within_limit(const OverlapGrid::Contact& contact, double max_ratio) {
+    return !contact.coincident && contact.ratio <= max_ratio;
+}
+
+// After max_tries left `best` overlapping: if it is coincident or deeper than the limit, keep
+// drawing (up to extra_tries) until a try is within it; else Error.
+void place_within_limit(const OverlapGrid& grid, Ball& best, double& best_overlap,
+                        std::size_t index, std::size_t count, const Region& region,
+                        Random& position_random, const FillOptions& options, FillResult& result) {
+    if (within_limit(grid.deepest(best), options.max_overlap_ratio)) {
+        return;
+    }
+    for (std::size_t attempt = 0; attempt < options.extra_tries; ++attempt) {
+        Ball candidate{{}, best.radius};
+        for (int axis = 0; axis < 3; ++axis) {
+            candidate.centre[axis] = position_random.uniform(region.min[axis] + best.radius,
+                                                             region.max[axis] - best.radius);
+        }
+        ++result.tries;
+        if (within_limit(grid.deepest(candidate), options.max_overlap_ratio)) {
+            best = candidate;
+            best_overlap = grid.max_overlap(candidate);
+            return;
+        }
+    }
+    throw Error("random_fill: sphere " + std::to_string(index + 1) + " of " +
+                std::to_string(count) + " (radius " + to_text(best.radius) +
+                ") found no position " +
+                (std::isinf(options.max_overlap_ratio)
+                     ? std::string("apart from the other centres")
+                     : "overlapping less than " + to_text(options.max_overlap_ratio) +
+                           " of the smaller radius") +
+                " in " + std::to_string(options.extra_tries) +
+                " more tries: the region is too crowded (enlarge it or lower count)");
+}
+
+}  // namespace
+
 FillResult random_fill(const Region& region, std::size_t count, const RadiusRange& radii,
-                       std::size_t max_tries, std::uint64_t seed, std::span<const Ball> existing) {
+                       std::size_t max_tries, std::uint64_t seed, std::span<const Ball> existing,
+                       const FillOptions& options) {
     if (!(radii.min > 0) || radii.max < radii.min) {
         throw Error("random_fill: radii must satisfy 0 < min <= max");
     }
@@ -281,11 +374,18 @@ FillResult random_fill(const Region& region, std::size_t count, const RadiusRang
             }
         }
         if (best_overlap > 0) {
+            place_within_limit(grid, best, best_overlap, n, count, region, position_random, options,
+                               result);
+        }
+        if (best_overlap > 0) {
             ++result.placed_with_overlap;
             result.max_overlap = std::max(result.max_overlap, best_overlap);
         }
         grid.insert(best);
         result.balls.push_back(best);
+        if (options.on_placed) {
+            options.on_placed(result.balls.size());
+        }
     }
     return result;
 }

@@ -20,6 +20,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <random>
 #include <span>
 #include <unordered_map>
@@ -83,6 +85,12 @@ std::vector<Double3> hexagonal_close_packing(const Region& region, double distan
 // Both lattices throw Error when the region holds no sphere, or when it would hold more than
 // kMaxGeneratedSpheres and max_count does not limit them.
 
+// How many points the lattices above would make without a max_count (no allocation: for the
+// memory check before generating). A double, as a typo can ask for more than 2^64; the close
+// packing's is an upper bound (alternate rows may hold one point fewer). 0 when none fit.
+double cubic_lattice_size(const Region& region, double spacing, double margin);
+double hexagonal_close_packing_size(const Region& region, double distance, double margin);
+
 // Uniform hash grid of balls for overlap queries (cells of the largest diameter, 27-cell
 // neighbourhood), so inserting n spheres costs O(n) instead of O(n²).
 class OverlapGrid {
@@ -94,6 +102,15 @@ class OverlapGrid {
     // The largest overlap r + r_j − |c − c_j| with any stored ball, or a negative number when it
     // touches none. Stops early and returns a value > `stop_above` once one exceeds it.
     double max_overlap(const Ball& ball, double stop_above = 1e300) const;
+    // The deepest contact with a stored ball relative to the smaller radius, ξ / min(R, R_j),
+    // the measure of the DEM's overlap guard (docs/dem.md).
+    struct Contact {
+        double ratio = -1;        // largest ξ / min(R, R_j); negative when touching none
+        std::size_t index = 0;    // the stored ball (insertion order) of that contact
+        bool coincident = false;  // some stored centre lies within 1e-9 min(R, R_j) of it
+    };
+    Contact deepest(const Ball& ball) const;
+    const Ball& ball(std::size_t index) const { return balls_[index]; }
 
   private:
     std::uint64_t key(const Double3& centre) const;
@@ -112,13 +129,23 @@ struct FillResult {
     std::size_t tries = 0;                // random positions drawn in total
 };
 
+struct FillOptions {
+    // The deepest overlap a sphere may be placed with, ξ / min(R, R_j). Past max_tries the fill
+    // keeps drawing until a try is within it (up to extra_tries more) and throws Error if none
+    // is. Coincident centres are never accepted, whatever the limit.
+    double max_overlap_ratio = std::numeric_limits<double>::infinity();
+    std::size_t extra_tries = 10'000;
+    // Called after each sphere with the number placed so far (for progress reports).
+    std::function<void(std::size_t placed)> on_placed;
+};
+
 // Random insertion of `count` spheres with radii from `radii` (thesis §6.6): each sphere draws
 // up to `max_tries` (≥ 1) uniform positions with the sphere inside `region` and takes the first
 // that overlaps neither `existing` spheres nor those placed before it; if none is free it takes
-// the position whose largest overlap is smallest. Throws Error when the region is narrower than
-// a diameter.
+// the position whose largest overlap is smallest (within options' limit). Throws Error when the
+// region is narrower than a diameter.
 FillResult random_fill(const Region& region, std::size_t count, const RadiusRange& radii,
                        std::size_t max_tries, std::uint64_t seed,
-                       std::span<const Ball> existing = {});
+                       std::span<const Ball> existing = {}, const FillOptions& options = {});
 
 }  // namespace viper::scene

@@ -38,6 +38,37 @@ std::string path_of(const std::vector<Frame>& frames) {
     return path;
 }
 
+// The path of the value being read when the parser stopped: unlike path_of, the innermost
+// array names the element that has not begun yet (a number that failed never began).
+std::string failing_path(const std::vector<Frame>& frames) {
+    std::vector<Frame> copy = frames;
+    if (!copy.empty() && copy.back().array) {
+        ++copy.back().next_index;
+    }
+    return path_of(copy);
+}
+
+// Line and column of `token` when it occurs exactly once in `text` ("" otherwise: a position
+// that could point at the wrong copy is worse than none).
+std::string unique_position(std::string_view text, std::string_view token) {
+    if (token.empty()) {
+        return "";
+    }
+    const std::size_t first = text.find(token);
+    if (first == std::string_view::npos || text.find(token, first + 1) != std::string_view::npos) {
+        return "";
+    }
+    const TextPosition position = text_position(text, first);
+    return ":" + std::to_string(position.line) + ":" + std::to_string(position.column);
+}
+
+// The text between the first pair of single quotes of `what` ("" if none).
+std::string quoted(const std::string& what) {
+    const auto open = what.find('\'');
+    const auto close = open == std::string::npos ? open : what.find('\'', open + 1);
+    return close == std::string::npos ? "" : what.substr(open + 1, close - open - 1);
+}
+
 struct DuplicateKey {
     std::string path;
     std::string key;
@@ -185,6 +216,19 @@ Json parse_json(std::string_view text, const std::string& source) {
         throw InputError(source + ":" + std::to_string(position.line) + ":" +
                          std::to_string(position.column) +
                          ": JSON syntax error: " + parse_error_reason(error.what()));
+    } catch (const Json::out_of_range& error) {
+        // A number beyond the range of a double (1e400, -1e400, 1e309): nlohmann gives no byte
+        // offset, so the path comes from the parser's frames and the line from the token.
+        const std::string token = quoted(error.what());
+        const std::string path = failing_path(frames);
+        throw InputError(source + unique_position(text, token) + ": " +
+                         (path.empty() ? "" : path + ": ") + "number " +
+                         (token.empty() ? std::string() : token + " ") +
+                         "is beyond the range of a double (about ±1.8e308)");
+    } catch (const Json::exception& error) {
+        const std::string path = failing_path(frames);
+        throw InputError(source + ": " + (path.empty() ? "" : path + ": ") +
+                         "cannot read JSON: " + parse_error_reason(error.what()));
     }
 }
 
@@ -296,6 +340,12 @@ float JsonNode::float_value() const {
     const double value = number();
     if (std::abs(value) > static_cast<double>(std::numeric_limits<float>::max())) {
         fail("does not fit a 32-bit float (got " + describe() + ")");
+    }
+    // Below the smallest normal float a value loses its digits or becomes 0 (a radius of 1e-50
+    // would be stored as 0).
+    if (value != 0 && std::abs(value) < static_cast<double>(std::numeric_limits<float>::min())) {
+        fail("does not fit a 32-bit float (got " + describe() +
+             "; nonzero values need a magnitude of at least 1.17549e-38)");
     }
     return static_cast<float>(value);
 }

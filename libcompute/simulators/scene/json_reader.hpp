@@ -11,7 +11,9 @@
 
 #include <array>
 #include <cstdint>
+#include <exception>
 #include <initializer_list>
+#include <new>
 #include <optional>
 #include <span>
 #include <string>
@@ -106,7 +108,10 @@ float positive_float(const JsonNode& node);  // > 0 and fits a float
 float non_negative_float(const JsonNode& node);
 
 // Runs `build`, turning errors of the layers below (which know no JSON paths) into errors at
-// `node`; errors that already name a path pass unchanged.
+// `node`; errors that already name a path pass unchanged. Whatever else a library throws while
+// the input is read (std::bad_alloc of a huge request, nlohmann's type_error, std::out_of_range,
+// std::filesystem errors) also becomes an InputError at `node`, so bad input never escapes as a
+// foreign exception.
 template <class F>
 auto at_node(const JsonNode& node, F&& build) {
     try {
@@ -115,6 +120,12 @@ auto at_node(const JsonNode& node, F&& build) {
         throw;
     } catch (const Error& error) {
         node.fail(error.what());
+    } catch (const std::bad_alloc&) {
+        node.fail(
+            "out of memory while building this entry (the input asks for more than the "
+            "machine can allocate)");
+    } catch (const std::exception& error) {
+        node.fail(std::string("cannot read this entry: ") + error.what());
     }
 }
 

@@ -33,7 +33,8 @@ bool is_one_of(std::string_view name, std::span<const std::string_view> names) {
 
 class Builder {
   public:
-    Builder(const std::string& source, Scene& scene) : source_(source), scene_(scene) {}
+    Builder(const std::string& source, Scene& scene, const LoadOptions& options)
+        : source_(source), scene_(scene), options_(options) {}
 
     void build(const JsonNode& root);
 
@@ -44,6 +45,7 @@ class Builder {
 
     const std::string& source_;
     Scene& scene_;
+    const LoadOptions& options_;
     std::vector<dem::SceneDataSet> states_;
 };
 
@@ -90,13 +92,14 @@ DataSet Builder::build_data_set(const JsonNode& node, dem::SceneDataSet& state) 
         state.materials = found->materials;
         state.domain = found->domain;
         state.balls = found->balls;
+        state.ball_sources = found->ball_sources;
         if (const auto parameters = node.find("parameters")) {
             dem::override_parameters(*parameters, *built);
         }
     } else {
         built.emplace(dem::read_new_data_set(node, state));
     }
-    dem::read_data_set_sections(node, *built, state, scene_);
+    dem::read_data_set_sections(node, *built, state, scene_, options_);
     return std::move(*built);
 }
 
@@ -211,9 +214,10 @@ void Builder::build(const JsonNode& root) {
         if (root.has("datasets") || root.has("active")) {
             root.fail("an SPH scene has an 'sph' section instead of 'datasets' and 'active'");
         }
-        scene_.data_sets.add(sph::read_sph_section(root.at("sph")));
+        const JsonNode sph = root.at("sph");
+        scene_.data_sets.add(at_node(sph, [&] { return sph::read_sph_section(sph, options_); }));
         if (const auto run = root.find("run")) {
-            read_run(*run);
+            at_node(*run, [&] { read_run(*run); });
         }
         scene_.data_sets.active().capture_initial();
         return;
@@ -227,7 +231,7 @@ void Builder::build(const JsonNode& root) {
     }
     for (const JsonNode& entry : datasets.elements()) {
         dem::SceneDataSet state;
-        DataSet data_set = build_data_set(entry, state);
+        DataSet data_set = at_node(entry, [&] { return build_data_set(entry, state); });
         scene_.material_names[state.name] = state.materials;
         scene_.data_sets.add(std::move(data_set));
         states_.push_back(std::move(state));
@@ -241,7 +245,7 @@ void Builder::build(const JsonNode& root) {
         scene_.data_sets.switch_to(name);
     }
     if (const auto run = root.find("run")) {
-        read_run(*run);
+        at_node(*run, [&] { read_run(*run); });
     }
     for (DataSet& data_set : scene_.data_sets.all()) {
         data_set.capture_initial();
@@ -302,32 +306,57 @@ std::string summary(const Scene& scene) {
     return out;
 }
 
-Scene parse_scene(std::string_view json, std::string_view source_name) {
+Scene parse_scene(std::string_view json, std::string_view source_name, const LoadOptions& options) {
     const std::string source(source_name);
-    const Json document = parse_json(json, source);
-    Scene scene;
-    scene.source = source;
-    Builder(source, scene).build(JsonNode(document, "", source));
-    return scene;
+    try {
+        const Json document = parse_json(json, source);
+        Scene scene;
+        scene.source = source;
+        const JsonNode root(document, "", source);
+        at_node(root, [&] { Builder(source, scene, options).build(root); });
+        return scene;
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw InputError(source + ": out of memory while reading the scene");
+    }
 }
 
-Scene load_scene(const std::filesystem::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
-        throw Error(
-            "cannot read scene file '" + path.string() + "': " +
-            (std::filesystem::exists(path) ? "permission denied or not a file" : "no such file"));
+Scene load_scene(const std::filesystem::path& path, const LoadOptions& options) {
+    const std::string name = path.string();
+    std::string content;
+    try {
+        std::error_code error;
+        if (!std::filesystem::exists(path, error)) {
+            throw InputError("cannot read scene file '" + name +
+                             "': " + (error ? error.message() : std::string("no such file")));
+        }
+        if (std::filesystem::is_directory(path, error)) {
+            throw InputError("cannot read scene file '" + name + "': it is a directory");
+        }
+        std::ifstream file(path, std::ios::binary);
+        if (!file) {
+            throw InputError("cannot read scene file '" + name +
+                             "': permission denied or not a regular file");
+        }
+        std::ostringstream stream;
+        stream << file.rdbuf();
+        if (file.bad()) {
+            throw InputError("cannot read scene file '" + name + "': read error");
+        }
+        content = std::move(stream).str();
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw InputError("cannot read scene file '" + name + "': too large for memory");
+    } catch (const std::exception& error) {  // std::filesystem::filesystem_error and the like
+        throw InputError("cannot read scene file '" + name + "': " + error.what());
     }
-    std::ostringstream content;
-    content << file.rdbuf();
-    if (file.bad()) {
-        throw Error("cannot read scene file '" + path.string() + "': read error");
-    }
-    return parse_scene(content.str(), path.string());
+    return parse_scene(content, name, options);
 }
 
-Scene load_default_scene() {
-    return parse_scene(default_scene_json(), "default scene");
+Scene load_default_scene(const LoadOptions& options) {
+    return parse_scene(default_scene_json(), "default scene", options);
 }
 
 }  // namespace viper::scene

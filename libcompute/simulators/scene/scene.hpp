@@ -89,19 +89,40 @@ struct Scene {
     std::uint32_t material_index(std::string_view data_set, std::string_view material) const;
 };
 
+// How a long generation reports itself (a random fill of 10^7 spheres takes minutes).
+struct GenerationProgress {
+    std::string_view path;  // the group entry, "datasets[0].groups[1]" (SPH: "sph")
+    double fraction = 0;    // of its particles placed, 0 … 1
+    std::size_t placed = 0;
+    std::size_t requested = 0;
+};
+using ProgressCallback = std::function<void(const GenerationProgress&)>;
+
+struct LoadOptions {
+    // Called while a generator runs, at most every kProgressInterval, and once with fraction 1
+    // when it is done (generators that finish within the interval report only that).
+    ProgressCallback progress;
+    // Host memory a scene may need, in bytes; 0: the physical memory (physical_memory_bytes()).
+    // A scene whose estimate (scene_memory.hpp) is larger is refused before allocating.
+    std::uint64_t host_memory_limit = 0;
+};
+inline constexpr double kProgressInterval = 0.25;  // seconds
+
 // A few lines for a log: the scene, each data set with its groups and materials, each
 // generator's report, then the warnings.
 std::string summary(const Scene& scene);
 
 // Reads and builds a scene file. Errors name the file, the JSON path and the reason.
-Scene load_scene(const std::filesystem::path& path);
+// Every failure is a viper::Error (InputError for bad input), never another exception.
+Scene load_scene(const std::filesystem::path& path, const LoadOptions& options = {});
 // The same from text; `source_name` names it in messages (and gives the default scene name).
-Scene parse_scene(std::string_view json, std::string_view source_name);
+Scene parse_scene(std::string_view json, std::string_view source_name,
+                  const LoadOptions& options = {});
 
 // The built-in scene: ~25 000 glass spheres (R = 0.5 ± 5 %) poured into a 30 × 70 × 30 box under
 // gravity (docs/scene-format.md explains its parameters).
 std::string_view default_scene_json();
 inline constexpr std::size_t kDefaultSceneSpheres = 25'000;
-Scene load_default_scene();
+Scene load_default_scene(const LoadOptions& options = {});
 
 }  // namespace viper::scene

@@ -1,8 +1,12 @@
 #include "libcompute/simulators/sph/sph_scene.hpp"
 
+#include <cmath>
+#include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "libcompute/simulators/scene/scene_memory.hpp"
 #include "libcompute/simulators/sph/sph_data.hpp"
 #include "libcompute/simulators/sph/sph_scenes.hpp"
 
@@ -69,7 +73,15 @@ void override_parameters(const JsonNode& node, DataSet& set) {
         DataSet check("check");
         make_sph_data_set(check, fluid_parameters(set));
     } catch (const Error& error) {
-        node.fail(error.what());
+        // "SPH parameter 'h' …": at that key when the user set it.
+        const std::string what = error.what();
+        const auto open = what.find('\'');
+        const auto close = open == std::string::npos ? open : what.find('\'', open + 1);
+        const std::string name =
+            close == std::string::npos ? std::string() : what.substr(open + 1, close - open - 1);
+        if (const auto field = name.empty() ? std::nullopt : node.find(name))
+            field->fail(what);
+        node.fail(what);
     }
 }
 
@@ -85,9 +97,64 @@ void read_fluid_keys(const JsonNode& node, std::vector<std::string> specific,
     spec.equation_of_state = read_eos(node, spec.equation_of_state);
 }
 
+// The first of `keys` the user set ("spacing" first: the usual culprit), else the section.
+JsonNode blamed_key(const JsonNode& node, std::initializer_list<std::string_view> keys) {
+    for (const std::string_view key : keys)
+        if (const auto found = node.find(key))
+            return *found;
+    return node;
+}
+
+// "spacing 1e-05, column_width 0.1" — the values of those keys the user set.
+std::string given_values(const JsonNode& node, std::initializer_list<std::string_view> keys) {
+    std::string out;
+    for (const std::string_view key : keys)
+        if (const auto found = node.find(key))
+            out += (out.empty() ? "" : ", ") + std::string(key) + " " + found->describe();
+    return out;
+}
+
+// Refuses `particles` (computed from `keys`, spacing first) when they would not fit the host
+// memory, before the generator allocates anything.
+void check_particle_memory(const JsonNode& node, double particles,
+                           std::initializer_list<std::string_view> keys,
+                           const scene::LoadOptions& options) {
+    DataSet layout("layout");
+    const scene::ParticleCost cost = scene::particle_cost(add_fluid_group(layout));
+    const scene::MemoryEstimate estimate = scene::estimate_particles(cost, particles);
+    const bool given = options.host_memory_limit != 0;
+    const std::uint64_t limit = given ? options.host_memory_limit : scene::physical_memory_bytes();
+    const std::string reason = scene::host_shortfall(
+        estimate, limit,
+        given ? "the memory limit (LoadOptions::host_memory_limit)" : "physical memory");
+    if (reason.empty())
+        return;
+    const std::string count = std::isfinite(particles) ? scene::text(particles) : "more than 1e308";
+    const double per_particle = 3.0 * static_cast<double>(cost.attribute_bytes);
+    blamed_key(node, keys)
+        .fail(given_values(node, keys) + " give about " + count + " particles, which need " +
+              reason + " (about " + scene::text_bytes(per_particle) +
+              " per particle); at most about " +
+              scene::text(std::floor(static_cast<double>(limit) / per_particle)) + " fit");
+}
+
+// Runs a generator, blaming a derived parameter a float cannot hold on the key that set it
+// (inside at_node, which names the section for the generator's other errors).
+template <class Build>
+void build_blaming_keys(const JsonNode& node, Build build) {
+    try {
+        build();
+    } catch (const DerivedParameterError& error) {
+        const JsonNode key = blamed_key(node, {"spacing", "speed_of_sound"});
+        key.fail(std::string(key.path() == node.path() ? "the default spacing and speed of sound"
+                                                       : key.describe()) +
+                 " gives " + error.what() + " (the data model stores SPH parameters as float)");
+    }
+}
+
 }  // namespace
 
-DataSet read_sph_section(const JsonNode& node) {
+DataSet read_sph_section(const JsonNode& node, const scene::LoadOptions& options) {
     const auto generator_node = node.at("generator");
     const std::string generator = generator_node.string();
     DataSet set(node.string("name", generator));
@@ -103,13 +170,19 @@ DataSet read_sph_section(const JsonNode& node) {
         spec.tank_length = positive(node, "tank_length", spec.tank_length);
         spec.tank_height = positive(node, "tank_height", spec.tank_height);
         spec.artificial_viscosity = node.number("artificial_viscosity", spec.artificial_viscosity);
-        scene::at_node(node, [&] { build_dam_break(set, spec); });
+        check_particle_memory(node, dam_break_particles(spec),
+                              {"spacing", "column_width", "height_ratio", "depth"}, options);
+        scene::at_node(node,
+                       [&] { build_blaming_keys(node, [&] { build_dam_break(set, spec); }); });
     } else if (generator == "hydrostatic_column") {
         HydrostaticSpec spec;
         read_fluid_keys(node, {"width", "height"}, generator, spec);
         spec.width = positive(node, "width", spec.width);
         spec.height = positive(node, "height", spec.height);
-        scene::at_node(node, [&] { build_hydrostatic_column(set, spec); });
+        check_particle_memory(node, hydrostatic_column_particles(spec),
+                              {"spacing", "width", "height"}, options);
+        scene::at_node(
+            node, [&] { build_blaming_keys(node, [&] { build_hydrostatic_column(set, spec); }); });
     } else if (generator == "drop_into_tank") {
         DropSpec spec;
         read_fluid_keys(node,
@@ -120,7 +193,10 @@ DataSet read_sph_section(const JsonNode& node) {
         spec.pool_depth = positive(node, "pool_depth", spec.pool_depth);
         spec.drop_size = positive(node, "drop_size", spec.drop_size);
         spec.drop_height = positive(node, "drop_height", spec.drop_height);
-        scene::at_node(node, [&] { build_drop_into_tank(set, spec); });
+        check_particle_memory(node, drop_into_tank_particles(spec),
+                              {"spacing", "tank_width", "pool_depth", "drop_size"}, options);
+        scene::at_node(node,
+                       [&] { build_blaming_keys(node, [&] { build_drop_into_tank(set, spec); }); });
     } else {
         generator_node.fail("unknown SPH generator '" + generator +
                             "' (dam_break, hydrostatic_column, drop_into_tank)");

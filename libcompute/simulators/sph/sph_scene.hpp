@@ -13,10 +13,13 @@
 
 #include "libcompute/runtime/data/data_set.hpp"
 #include "libcompute/simulators/scene/json_reader.hpp"
+#include "libcompute/simulators/scene/scene.hpp"
 
 namespace viper::sph {
 
 // Builds the data set of the "sph" section `node` (generator keys, "name", "parameters").
-DataSet read_sph_section(const scene::JsonNode& node);
+// The particle count is checked against the host memory before anything is allocated, and a
+// derived parameter a float cannot hold is blamed on the key the user set (spacing, …).
+DataSet read_sph_section(const scene::JsonNode& node, const scene::LoadOptions& options = {});
 
 }  // namespace viper::sph

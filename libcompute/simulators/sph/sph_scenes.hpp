@@ -6,11 +6,22 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 #include "libcompute/runtime/data/data_set.hpp"
+#include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/sph/sph_data.hpp"
 
 namespace viper::sph {
+
+// A parameter the generators derive (from the spacing and the speed of sound) that a 32-bit
+// float, in which the data model stores it, cannot hold: the scene blames the key the user set.
+class DerivedParameterError : public Error {
+  public:
+    DerivedParameterError(std::string parameter, double value);
+    std::string parameter;
+    double value;
+};
 
 // Martin & Moyce (1952): a column of width a and height n² a at the end x = 0 of a tank, the
 // front Z = x/a against T = t √(2 g/a). `depth` across z; a thin depth with frictionless walls
@@ -32,6 +43,8 @@ struct DamBreakSpec {
 };
 // Fills an empty data set; returns the number of particles.
 std::size_t build_dam_break(DataSet& data_set, const DamBreakSpec& spec);
+// The particles it would make, computed without allocating (for the memory check).
+double dam_break_particles(const DamBreakSpec& spec);
 
 // A column at rest of height H in a tank of its own footprint (walls touch the fluid): it
 // settles to p = ρ0 g (H − y).
@@ -43,6 +56,9 @@ struct HydrostaticSpec {
     EquationOfState equation_of_state = EquationOfState::Tait;
 };
 std::size_t build_hydrostatic_column(DataSet& data_set, const HydrostaticSpec& spec);
+// Its particles at rest density: the layers' compression (ρ g H / K, about 1 % with the default
+// c0) adds under 1 % more layers.
+double hydrostatic_column_particles(const HydrostaticSpec& spec);
 
 // A cube of fluid dropped from `drop_height` above a pool of depth `pool_depth`.
 struct DropSpec {
@@ -56,5 +72,6 @@ struct DropSpec {
     EquationOfState equation_of_state = EquationOfState::Tait;
 };
 std::size_t build_drop_into_tank(DataSet& data_set, const DropSpec& spec);
+double drop_into_tank_particles(const DropSpec& spec);
 
 }  // namespace viper::sph

@@ -43,5 +43,51 @@ TEST(JsonReaderChecks, AtNodeNamesThePathOfLowerLayerErrors) {
     EXPECT_EQ(at_node(entry, [] { return 7; }), 7);
 }
 
+// nlohmann refuses numbers beyond a double with out_of_range (no byte offset): the message still
+// names the file, the line and column of the number, and the JSON path.
+TEST(JsonReaderParse, NumbersBeyondTheRangeOfADoubleNameTheirPath) {
+    EXPECT_THAT([] { parse_json(R"({"version": 1e400})", "s.json"); },
+                testing::ThrowsMessage<InputError>(
+                    "s.json:1:13: version: number 1e400 is beyond the range of a double (about "
+                    "±1.8e308)"));
+    EXPECT_THAT([] { parse_json("{\"a\": {\"b\": [1, 2,\n -1e400]}}", "s.json"); },
+                testing::ThrowsMessage<InputError>(
+                    "s.json:2:2: a.b[2]: number -1e400 is beyond the range of a double (about "
+                    "±1.8e308)"));
+    // The same token twice: no position rather than a wrong one.
+    EXPECT_THAT([] { parse_json(R"({"x": [1e309, 1e309]})", "s.json"); },
+                testing::ThrowsMessage<InputError>(
+                    "s.json: x[0]: number 1e309 is beyond the range of a double (about "
+                    "±1.8e308)"));
+}
+
+TEST(JsonReaderChecks, FloatsRefuseValuesThatUnderflow) {
+    const Json values = Json::parse(R"({"tiny": 1e-50, "zero": 0})");
+    const std::string source = "v.json";
+    const JsonNode root(values, "", source);
+    EXPECT_THAT([&] { positive_float(root.at("tiny")); },
+                testing::ThrowsMessage<InputError>(
+                    "v.json: tiny: does not fit a 32-bit float (got 1e-50; nonzero values need a "
+                    "magnitude of at least 1.17549e-38)"));
+    EXPECT_EQ(non_negative_float(root.at("zero")), 0.f);
+}
+
+// Whatever a library throws while an entry is read becomes an InputError at that entry.
+TEST(JsonReaderChecks, AtNodeTurnsForeignExceptionsIntoInputErrors) {
+    const Json values = Json::parse(R"({"entry": {"n": 1}})");
+    const std::string source = "v.json";
+    const JsonNode entry = JsonNode(values, "", source).at("entry");
+    EXPECT_THAT([&] { at_node(entry, []() -> int { throw std::bad_alloc(); }); },
+                testing::ThrowsMessage<InputError>(
+                    "v.json: entry: out of memory while building this entry (the input asks for "
+                    "more than the machine can allocate)"));
+    EXPECT_THAT([&] { at_node(entry, [&] { return entry.json().at("n").get<std::string>(); }); },
+                testing::ThrowsMessage<InputError>(HasSubstr(
+                    "v.json: entry: cannot read this entry: [json.exception.type_error")));
+    EXPECT_THAT([&] { at_node(entry, [] { return std::stoi("99999999999"); }); },
+                testing::ThrowsMessage<InputError>(
+                    HasSubstr("v.json: entry: cannot read this entry: stoi")));
+}
+
 }  // namespace
 }  // namespace viper::scene

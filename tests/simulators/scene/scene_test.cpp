@@ -209,11 +209,12 @@ TEST(Scene, LatticeCountAndJitterKeepSpheresApart) {
 TEST(Scene, LaterGeneratorsReportOverlapsWithEarlierSpheres) {
     const Scene scene = parse_scene(scene_with_groups(R"(
             { "radius": 0.5, "generator": { "type": "single", "position": [5, 5, 5] } },
-            { "radius": 0.5, "generator": { "type": "single", "position": [5.5, 5, 5] } })"),
+            { "radius": 0.5, "generator": { "type": "single", "position": [5.8, 5, 5] } })"),
                                     "scene.json");
+    // An overlap of 0.2 = 0.4 R, within the DEM's limit of 0.5 R (deeper ones are refused).
     ASSERT_EQ(scene.reports.size(), 2u);
     EXPECT_EQ(scene.reports[1].placed_with_overlap, 1u);
-    EXPECT_NEAR(scene.reports[1].max_overlap, 0.5, 1e-9);
+    EXPECT_NEAR(scene.reports[1].max_overlap, 0.2, 1e-9);
     ASSERT_EQ(scene.warnings.size(), 1u);
     EXPECT_THAT(scene.warnings[0],
                 AllOf(StartsWith("scene.json: datasets[0].groups[1]: 1 of 1 spheres overlap")));
