@@ -97,27 +97,31 @@ std::uint64_t physical_memory_bytes() {
     return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size);
 }
 
+namespace {
+// "about 6.5 GB", or "more than 18.4 EB" for an estimate that saturated.
+std::string about(std::uint64_t bytes) {
+    return (bytes == UINT64_MAX ? "more than " : "about ") + text_bytes(static_cast<double>(bytes));
+}
+}  // namespace
+
 std::string host_shortfall(const MemoryEstimate& estimate, std::uint64_t host_limit,
                            std::string_view what_limit) {
     if (host_limit == 0 || estimate.host_bytes <= host_limit) {
         return "";
     }
-    return "about " + text_bytes(static_cast<double>(estimate.host_bytes)) +
-           " of host memory, more than the " + text_bytes(static_cast<double>(host_limit)) +
-           " of " + std::string(what_limit);
+    return about(estimate.host_bytes) + " of host memory, more than the " +
+           text_bytes(static_cast<double>(host_limit)) + " of " + std::string(what_limit);
 }
 
 std::string device_shortfall(const MemoryEstimate& estimate, std::uint64_t global_memory_bytes,
                              std::uint64_t max_allocation_bytes) {
     if (global_memory_bytes != 0 && estimate.device_bytes > global_memory_bytes) {
-        return "about " + text_bytes(static_cast<double>(estimate.device_bytes)) +
-               " of device memory, more than the device's " +
+        return about(estimate.device_bytes) + " of device memory, more than the device's " +
                text_bytes(static_cast<double>(global_memory_bytes)) +
                " (CL_DEVICE_GLOBAL_MEM_SIZE)";
     }
     if (max_allocation_bytes != 0 && estimate.largest_device_buffer > max_allocation_bytes) {
-        return "a device buffer of about " +
-               text_bytes(static_cast<double>(estimate.largest_device_buffer)) +
+        return "a device buffer of " + about(estimate.largest_device_buffer) +
                ", more than the device's largest allocation of " +
                text_bytes(static_cast<double>(max_allocation_bytes)) +
                " (CL_DEVICE_MAX_MEM_ALLOC_SIZE)";

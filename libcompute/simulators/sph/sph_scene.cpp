@@ -130,11 +130,14 @@ void check_particle_memory(const JsonNode& node, double particles,
     if (reason.empty())
         return;
     const std::string count = std::isfinite(particles) ? scene::text(particles) : "more than 1e308";
+    const std::string values = given_values(node, keys);
+    const bool several = values.find(',') != std::string::npos;
     const double per_particle = 3.0 * static_cast<double>(cost.attribute_bytes);
     blamed_key(node, keys)
-        .fail(given_values(node, keys) + " give about " + count + " particles, which need " +
-              reason + " (about " + scene::text_bytes(per_particle) +
-              " per particle); at most about " +
+        .fail((values.empty() ? std::string("the generator's defaults give")
+                              : values + (several ? " give" : " gives")) +
+              " about " + count + " particles, which need " + reason + " (about " +
+              scene::text_bytes(per_particle) + " per particle); at most about " +
               scene::text(std::floor(static_cast<double>(limit) / per_particle)) + " fit");
 }
 
@@ -146,9 +149,11 @@ void build_blaming_keys(const JsonNode& node, Build build) {
         build();
     } catch (const DerivedParameterError& error) {
         const JsonNode key = blamed_key(node, {"spacing", "speed_of_sound"});
-        key.fail(std::string(key.path() == node.path() ? "the default spacing and speed of sound"
-                                                       : key.describe()) +
-                 " gives " + error.what() + " (the data model stores SPH parameters as float)");
+        const bool defaults = key.path() == node.path();
+        const std::string name = key.path().substr(key.path().rfind('.') + 1);
+        key.fail((defaults ? std::string("the default spacing and speed of sound give ")
+                           : name + " " + key.describe() + " gives ") +
+                 error.what() + "; the data model stores SPH parameters as float");
     }
 }
 

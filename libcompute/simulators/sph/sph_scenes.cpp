@@ -72,7 +72,7 @@ std::string short_text(double value) {
 }  // namespace
 
 DerivedParameterError::DerivedParameterError(std::string name, double v)
-    : Error("the SPH parameter '" + name + "' would be " + short_text(v) +
+    : Error("the SPH parameter " + name + " = " + short_text(v) +
             ", outside the range of a 32-bit float (1.17549e-38 to 3.40282e+38)"),
       parameter(std::move(name)),
       value(v) {}

@@ -317,6 +317,66 @@ TEST(RandomFill, ARegionNarrowerThanADiameterIsAnError) {
 
 // ---- contact estimates ----
 
+// The sizes the memory check uses before generating: the cubic lattice's exactly, the close
+// packing's an upper bound within one point per row.
+TEST(LatticeSize, CountsThePointsWithoutMakingThem) {
+    const Region region{{0, 0, 0}, {10, 7, 5.5}};
+    EXPECT_EQ(cubic_lattice_size(region, 1.0, 0.5),
+              static_cast<double>(cubic_lattice(region, 1.0, 0.5).size()));
+    const double hcp = hexagonal_close_packing_size(region, 1.0, 0.5);
+    const double made = static_cast<double>(hexagonal_close_packing(region, 1.0, 0.5).size());
+    EXPECT_GE(hcp, made);
+    // Room 9 × 6 × 4.5: 10 points per row along x, 6 rows √3/2 apart along z, 8 layers
+    // √(2/3) apart along y. Shifted rows hold one point fewer (at most 6 × 8) and the odd
+    // layers, shifted along z, one row fewer (at most 4 × 10).
+    EXPECT_LE(hcp - made, 6.0 * 8.0 + 4.0 * 10.0);
+    // A typo that asks for more than 2^64 points is still a number, not an overflow.
+    EXPECT_GT(cubic_lattice_size({{0, 0, 0}, {1e30, 1e30, 1e30}}, 1.0, 0.5), 1e89);
+    EXPECT_EQ(cubic_lattice_size(region, 1.0, 6.0), 0.0);  // no room
+}
+
+TEST(OverlapGrid, DeepestNamesTheContactRelativeToTheSmallerRadius) {
+    OverlapGrid grid(1.0);
+    grid.insert({{0, 0, 0}, 1.0});
+    grid.insert({{3, 0, 0}, 0.5});
+    // 0.25 from the small ball: ξ = 0.25 + 0.5 − 0.25 = 0.5 = 2 × the smaller radius 0.25.
+    const auto near_small = grid.deepest({{3.25, 0, 0}, 0.25});
+    EXPECT_DOUBLE_EQ(near_small.ratio, 2.0);
+    EXPECT_EQ(near_small.index, 1u);
+    EXPECT_FALSE(near_small.coincident);
+    EXPECT_TRUE(grid.deepest({{0, 0, 0}, 0.5}).coincident);
+    EXPECT_LT(grid.deepest({{10, 0, 0}, 0.5}).ratio, 0.0);  // touches none
+}
+
+// A region exactly one diameter wide holds a single centre: even with the default options the
+// fill never stacks a second sphere on it.
+TEST(RandomFill, NeverPlacesCoincidentSpheres) {
+    FillOptions options;
+    options.extra_tries = 100;
+    EXPECT_THAT(
+        [&] {
+            random_fill({{0, 0, 0}, {1, 1, 1}}, 2, {0.5, 0.5}, 5, 1, {}, options);
+        },
+        testing::ThrowsMessage<Error>(
+            "random_fill: sphere 2 of 2 (radius 0.5) found no position apart from the "
+            "other centres in 100 more tries: the region is too crowded (enlarge it or "
+            "lower count)"));
+}
+
+TEST(RandomFill, KeepsDrawingPastMaxTriesUntilWithinTheOverlapLimit) {
+    FillOptions options;
+    options.max_overlap_ratio = 0.5;
+    std::size_t reported = 0;
+    options.on_placed = [&](std::size_t placed) { reported = placed; };
+    const FillResult fill = random_fill({{0, 0, 0}, {4, 4, 4}}, 60, {0.5, 0.5}, 1, 3, {}, options);
+    ASSERT_EQ(fill.balls.size(), 60u);
+    EXPECT_EQ(reported, 60u);
+    EXPECT_GT(fill.tries, 60u);  // some spheres needed more than their one try
+    EXPECT_GT(fill.placed_with_overlap, 0u);
+    // Equal radii 0.5: ξ / R <= 0.5 means ξ <= 0.25.
+    EXPECT_LE(brute_force_max_overlap(fill.balls), 0.25 + 1e-12);
+}
+
 TEST(ContactEstimates, RestitutionAndContactTimeOfTheSpringDashpot) {
     const double k = 1e9, m_eff = 654.5;
     const double c = damping_for_restitution(k, 0.7, m_eff);

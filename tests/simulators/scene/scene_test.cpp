@@ -601,6 +601,28 @@ TEST(SceneErrors, SyntaxErrorsExplainWhatWasExpected) {
     EXPECT_THAT(message, testing::Not(HasSubstr("json.exception")));
 }
 
+TEST(SceneErrors, NumbersBeyondADoubleAreRefusedAtTheirPath) {
+    EXPECT_EQ(error_of(R"({"version": 1e400})"),
+              "scene.json:1:13: version: number 1e400 is beyond the range of a double (about "
+              "±1.8e308)");
+    EXPECT_EQ(error_of(scene_with_groups(R"(
+            { "radius": 0.5, "generator": { "type": "random_fill", "count": 1e309 } })")),
+              "scene.json:14:77: datasets[0].groups[0].generator.count: number 1e309 is beyond "
+              "the range of a double (about ±1.8e308)");
+    EXPECT_THAT(error_of(R"({"version": 1, "datasets": [{"name": "a",
+                  "parameters": {"dt": -1e400}}]})"),
+                HasSubstr("scene.json:2:40: datasets[0].parameters.dt: number -1e400 is beyond"));
+}
+
+TEST(SceneErrors, FilesThatCannotBeReadAreNamed) {
+    const auto directory = std::filesystem::temp_directory_path();
+    EXPECT_THAT([&] { load_scene(directory); },
+                testing::ThrowsMessage<InputError>("cannot read scene file '" + directory.string() +
+                                                   "': it is a directory"));
+    EXPECT_THAT([&] { load_scene(directory / "viper_no_such_scene.json"); },
+                testing::ThrowsMessage<InputError>(HasSubstr("no such file")));
+}
+
 TEST(TextPosition, CountsLinesAndColumnsFromOne) {
     const auto at = [](std::size_t offset) {
         const TextPosition p = text_position("ab\ncd", offset);

@@ -1,6 +1,7 @@
 // Specification: SPH scene files ("simulator": "sph", docs/scene-format.md) build the fluid of
 // their generator, apply parameter overrides, and refuse mistakes naming the file, the JSON path
 // and the reason.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
@@ -8,6 +9,7 @@
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
 #include "libcompute/simulators/sph/sph_data.hpp"
+#include "libcompute/simulators/sph/sph_scenes.hpp"
 
 namespace viper::sph {
 namespace {
@@ -80,6 +82,78 @@ TEST(SphScene, MistakesNameTheFileThePathAndTheReason) {
     EXPECT_NE(error_of(R"({"version": 1, "sph": {"generator": "dam_break"}, "datasets": []})")
                   .find("an 'sph' section needs \"simulator\": \"sph\""),
               std::string::npos);
+}
+
+// ---- bad input: particle counts, float ranges ----
+
+TEST(SphScene, ParticleCountsAreCheckedAgainstMemoryBeforeGenerating) {
+    const std::string head = R"({"version": 1, "simulator": "sph", )";
+    // 1e4 × 2e4 × 3e3 = 6e11 particles from the dam break's default column: refused at once.
+    EXPECT_THAT(
+        error_of(head + R"("sph": {"generator": "dam_break", "spacing": 1e-5}})"),
+        testing::MatchesRegex(
+            "s\\.json: sph\\.spacing: spacing 1e-05 gives about 6e\\+11 particles, which "
+            "need about [0-9.]+ [kMGTP]B of host memory, more than the [0-9.]+ [kMGT]B "
+            "of physical memory \\(about 240 bytes per particle\\); at most about [0-9.e+]+ "
+            "fit"));
+    // A height the user set is blamed, not the spacing the user never gave.
+    EXPECT_THAT(error_of(head + R"("sph": {"generator": "hydrostatic_column", "height": 1e39}})"),
+                testing::StartsWith("s.json: sph.height: height 1e+39 gives about 2e+43 particles, "
+                                    "which need more than 18.4 EB of host memory"));
+    // So many that the count itself overflows.
+    EXPECT_THAT(error_of(head + R"("sph": {"generator": "dam_break", "spacing": 1e-300,
+                                           "depth": 0.03}})"),
+                testing::StartsWith("s.json: sph.spacing: spacing 1e-300, depth 0.03 give about "
+                                    "more than 1e308 particles"));
+    // The same check with a limit of our own choosing, for an exact message.
+    EXPECT_THAT(
+        [&] {
+            scene::parse_scene(head + R"("sph": {"generator": "drop_into_tank"}})", "s.json",
+                               {.progress = {}, .host_memory_limit = 1'000'000});
+        },
+        testing::ThrowsMessage<Error>(
+            "s.json: sph: the generator's defaults give about 20200 particles, which need about "
+            "4.85 MB of host memory, "
+            "more than the 1 MB of the memory limit (LoadOptions::host_memory_limit) (about 240 "
+            "bytes per particle); at most about 4166 fit"));
+}
+
+TEST(SphScene, ADerivedParameterAFloatCannotHoldIsBlamedOnTheSpacing) {
+    // A tiny but valid tank of 10 × 20 × 10 particles: the particle mass ρ s³ / Σ W underflows.
+    const std::string json = R"({"version": 1, "simulator": "sph",
+        "sph": {"generator": "dam_break", "spacing": 1e-15, "column_width": 1e-14, "depth": 1e-14,
+                "tank_length": 3e-14, "tank_height": 3e-14}})";
+    EXPECT_THAT(error_of(json),
+                testing::MatchesRegex(
+                    "s\\.json: sph\\.spacing: spacing 1e-15 gives the SPH parameter particle_mass "
+                    "= [0-9.e-]+, outside the range of a 32-bit float \\(1\\.17549e-38 to "
+                    "3\\.40282e\\+38\\); the data model stores SPH parameters as float"));
+    // An override that rounds to 0 as a float is refused at the key the user set.
+    EXPECT_EQ(error_of(R"({"version": 1, "simulator": "sph",
+        "sph": {"generator": "dam_break", "parameters": {"dt": 1e-300}}})"),
+              "s.json: sph.parameters.dt: does not fit a 32-bit float (got 1e-300; nonzero values "
+              "need a magnitude of at least 1.17549e-38)");
+}
+
+TEST(SphScene, TheParticleEstimatesAreTheGeneratorsCounts) {
+    {
+        DataSet set("d");
+        const DamBreakSpec spec;
+        EXPECT_EQ(dam_break_particles(spec), double(build_dam_break(set, spec)));
+    }
+    {
+        DataSet set("d");
+        const DropSpec spec;
+        EXPECT_EQ(drop_into_tank_particles(spec), double(build_drop_into_tank(set, spec)));
+    }
+    {
+        // The layers are compressed to the hydrostatic density: under 1 % more of them.
+        DataSet set("d");
+        const HydrostaticSpec spec;
+        const double made = double(build_hydrostatic_column(set, spec));
+        EXPECT_GE(made, hydrostatic_column_particles(spec));
+        EXPECT_LE(made, 1.01 * hydrostatic_column_particles(spec));
+    }
 }
 
 }  // namespace
