@@ -38,13 +38,19 @@ vp_grid_params grid_layout(std::uint32_t particle_count, const BroadphaseSetting
                         std::to_string(settings.bounds_max.z) + ") and radius " +
                         std::to_string(settings.max_radius) +
                         " do not give a finite grid in 32-bit floats (extents up to 3.4e38 fit)");
+    // Counted in double: a huge extent over tiny cells (3e38 / 1e-30) overflows a float and an
+    // integer conversion of it would be undefined.
     std::uint64_t cells[3];
     for (;;) {
+        double counts[3];
         for (int a = 0; a < 3; ++a)
-            cells[a] = std::max<std::uint64_t>(
-                1, static_cast<std::uint64_t>(std::ceil(std::max(extent[a], 0.f) / cell)));
-        if (cells[0] * cells[1] * cells[2] <= kMaxCells)
+            counts[a] = std::max(
+                1.0, std::ceil(static_cast<double>(std::max(extent[a], 0.f)) / double(cell)));
+        if (counts[0] * counts[1] * counts[2] <= double(kMaxCells)) {
+            for (int a = 0; a < 3; ++a)
+                cells[a] = static_cast<std::uint64_t>(counts[a]);
             break;
+        }
         cell *= 1.25f;
     }
     vp_grid_params grid{};

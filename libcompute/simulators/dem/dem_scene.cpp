@@ -6,7 +6,6 @@
 #include "libcompute/simulators/dem/dem_scene.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cfloat>
 #include <cmath>
 #include <limits>
@@ -17,7 +16,6 @@
 #include <tuple>
 #include <utility>
 
-#include "broadphase/grid_cells.hpp"
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
 #include "libcompute/simulators/dem/dem_fast_step.hpp"
@@ -893,40 +891,6 @@ void read_group(const JsonNode& node, DataSet& data_set, SceneDataSet& state, sc
 
 // ---- checks after building ----
 
-// The broad phase lays a grid of cells of the largest diameter over the domain (grid_layout,
-// coarser past 2^24 cells) and radix-sorts the particles by cell key: the layout must be finite
-// and its keys must fit the sort's 32 bits.
-void check_grid(const JsonNode& entry, const SceneDataSet& state) {
-    const auto domain_node = entry.find("domain");
-    if (!state.domain || !domain_node || state.balls.empty()) {
-        return;
-    }
-    double max_radius = 0;
-    for (const Ball& b : state.balls) {
-        max_radius = std::max(max_radius, b.radius);
-    }
-    const Region& domain = *state.domain;
-    BroadphaseSettings settings;
-    settings.max_radius = static_cast<float>(max_radius);
-    settings.bounds_min = {static_cast<float>(domain.min[0]), static_cast<float>(domain.min[1]),
-                           static_cast<float>(domain.min[2])};
-    settings.bounds_max = {static_cast<float>(domain.max[0]), static_cast<float>(domain.max[1]),
-                           static_cast<float>(domain.max[2])};
-    const vp_grid_params grid = at_node(*domain_node, [&] {
-        return grid_layout(static_cast<std::uint32_t>(state.balls.size()), settings,
-                           "the broad phase");
-    });
-    const std::uint64_t cells = std::uint64_t{grid.cells_x} * grid.cells_y * grid.cells_z;
-    const int key_bits = std::bit_width(cells - 1);
-    if (!std::isfinite(grid.cell_size) || key_bits > 32) {
-        domain_node->at("max").fail(
-            "the broad-phase grid over the domain " + text(domain.min) + " – " + text(domain.max) +
-            " would need " + std::to_string(grid.cells_x) + " × " + std::to_string(grid.cells_y) +
-            " × " + std::to_string(grid.cells_z) + " cells, keys of " + std::to_string(key_bits) +
-            " bits, more than the 32 its sort handles; use a domain closer to the spheres");
-    }
-}
-
 void check_time_step(DataSet& data_set, const SceneDataSet& state, scene::Scene& scene) {
     const double dt = data_set.parameters().as<float>("dt");
     // The lightest sphere of each material: the shortest contacts.
@@ -1055,7 +1019,6 @@ void read_data_set_sections(const JsonNode& entry, DataSet& data_set, SceneDataS
                                               });
         });
     }
-    check_grid(entry, state);
     check_time_step(data_set, state, scene);
 }
 
