@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "libcompute/runtime/error.hpp"
@@ -46,20 +47,6 @@ std::string failing_path(const std::vector<Frame>& frames) {
         ++copy.back().next_index;
     }
     return path_of(copy);
-}
-
-// Line and column of `token` when it occurs exactly once in `text` ("" otherwise: a position
-// that could point at the wrong copy is worse than none).
-std::string unique_position(std::string_view text, std::string_view token) {
-    if (token.empty()) {
-        return "";
-    }
-    const std::size_t first = text.find(token);
-    if (first == std::string_view::npos || text.find(token, first + 1) != std::string_view::npos) {
-        return "";
-    }
-    const TextPosition position = text_position(text, first);
-    return ":" + std::to_string(position.line) + ":" + std::to_string(position.column);
 }
 
 // The text between the first pair of single quotes of `what` ("" if none).
@@ -161,74 +148,129 @@ TextPosition text_position(std::string_view text, std::size_t offset) {
     return position;
 }
 
-Json parse_json(std::string_view text, const std::string& source) {
-    std::vector<Frame> frames;
-    const auto begin_element = [&frames] {
-        if (!frames.empty() && frames.back().array) {
-            ++frames.back().next_index;
-        }
+namespace {
+
+// A first pass over the text without building anything: it finds duplicate keys and the path of
+// the value the parser fails at. (nlohmann's callback parser, which would do both while building
+// the document, rescans an array after each element ends: a list of 10^6 spheres took hours.)
+class KeyChecker : public nlohmann::json_sax<Json> {
+  public:
+    std::optional<DuplicateKey> duplicate;
+    struct Failure {
+        std::size_t position = 0;  // bytes read when the parser stopped
+        std::string token;         // the last token read
+        std::string what;          // the exception's text
+        int id = 0;                // nlohmann's exception id (1xx parse error, 406 number overflow)
+        std::string path;
     };
-    Json::parser_callback_t callback = [&](int, Json::parse_event_t event, Json& parsed) {
-        switch (event) {
-            case Json::parse_event_t::object_start:
-                begin_element();
-                frames.push_back(Frame{});
-                break;
-            case Json::parse_event_t::array_start:
-                begin_element();
-                frames.push_back(Frame{true, 0, {}, {}});
-                break;
-            case Json::parse_event_t::object_end:
-            case Json::parse_event_t::array_end:
-                if (!frames.empty()) {
-                    frames.pop_back();
-                }
-                break;
-            case Json::parse_event_t::key: {
-                Frame& frame = frames.back();
-                frame.key = parsed.get<std::string>();
-                if (!frame.keys.insert(frame.key).second) {
-                    frames.back().key.clear();
-                    std::string parent = path_of(frames);
-                    if (!parent.empty() && parent.back() == '.') {
-                        parent.pop_back();
-                    }
-                    throw DuplicateKey{parent, parsed.get<std::string>()};
-                }
-                break;
+    std::optional<Failure> failure;
+
+    bool null() override { return value(); }
+    bool boolean(bool) override { return value(); }
+    bool number_integer(number_integer_t) override { return value(); }
+    bool number_unsigned(number_unsigned_t) override { return value(); }
+    bool number_float(number_float_t, const string_t&) override { return value(); }
+    bool string(string_t&) override { return value(); }
+    bool binary(binary_t&) override { return value(); }
+    bool start_object(std::size_t) override {
+        begin_element();
+        frames_.push_back(Frame{});
+        return true;
+    }
+    bool key(string_t& key) override {
+        Frame& frame = frames_.back();
+        frame.key = key;
+        if (!frame.keys.insert(key).second) {
+            frame.key.clear();
+            std::string parent = path_of(frames_);
+            if (!parent.empty() && parent.back() == '.') {
+                parent.pop_back();
             }
-            case Json::parse_event_t::value:
-                begin_element();
-                break;
+            duplicate = DuplicateKey{parent, key};
+            return false;
         }
         return true;
-    };
-    try {
-        return Json::parse(text.begin(), text.end(), callback, /*allow_exceptions=*/true,
-                           /*ignore_comments=*/true);
-    } catch (const DuplicateKey& duplicate) {
+    }
+    bool end_object() override { return end(); }
+    bool start_array(std::size_t) override {
+        begin_element();
+        frames_.push_back(Frame{true, 0, {}, {}});
+        return true;
+    }
+    bool end_array() override { return end(); }
+    bool parse_error(std::size_t position, const std::string& token,
+                     const nlohmann::detail::exception& error) override {
+        failure = Failure{position, token, error.what(), error.id, failing_path(frames_)};
+        return false;
+    }
+
+  private:
+    void begin_element() {
+        if (!frames_.empty() && frames_.back().array) {
+            ++frames_.back().next_index;
+        }
+    }
+    bool value() {
+        begin_element();
+        return true;
+    }
+    bool end() {
+        if (!frames_.empty()) {
+            frames_.pop_back();
+        }
+        return true;
+    }
+
+    std::vector<Frame> frames_;
+};
+
+}  // namespace
+
+Json parse_json(std::string_view text, const std::string& source) {
+    KeyChecker checker;
+    const bool valid = Json::sax_parse(text.begin(), text.end(), &checker,
+                                       nlohmann::detail::input_format_t::json, /*strict=*/true,
+                                       /*ignore_comments=*/true);
+    if (checker.duplicate) {
+        const DuplicateKey& duplicate = *checker.duplicate;
         throw InputError(source + ": " + (duplicate.path.empty() ? "" : duplicate.path + ": ") +
                          "duplicate key '" + duplicate.key + "'");
-    } catch (const Json::parse_error& error) {
-        // error.byte counts from 1 and points at the character that could not be read.
-        const std::size_t offset = error.byte == 0 ? 0 : error.byte - 1;
-        const TextPosition position = text_position(text, offset);
-        throw InputError(source + ":" + std::to_string(position.line) + ":" +
-                         std::to_string(position.column) +
-                         ": JSON syntax error: " + parse_error_reason(error.what()));
-    } catch (const Json::out_of_range& error) {
-        // A number beyond the range of a double (1e400, -1e400, 1e309): nlohmann gives no byte
-        // offset, so the path comes from the parser's frames and the line from the token.
-        const std::string token = quoted(error.what());
-        const std::string path = failing_path(frames);
-        throw InputError(source + unique_position(text, token) + ": " +
-                         (path.empty() ? "" : path + ": ") + "number " +
-                         (token.empty() ? std::string() : token + " ") +
-                         "is beyond the range of a double (about ±1.8e308)");
+    }
+    if (checker.failure) {
+        const KeyChecker::Failure& failure = *checker.failure;
+        if (failure.id == 406) {
+            // A number beyond the range of a double (1e400, -1e400, 1e309): the parser has read
+            // the whole token, so it starts token.size() bytes before the position.
+            const std::string token = quoted(failure.what);
+            const std::size_t start =
+                failure.position >= token.size() ? failure.position - token.size() : 0;
+            const TextPosition position = text_position(text, start);
+            throw InputError(source + ":" + std::to_string(position.line) + ":" +
+                             std::to_string(position.column) + ": " +
+                             (failure.path.empty() ? "" : failure.path + ": ") + "number " +
+                             (token.empty() ? std::string() : token + " ") +
+                             "is beyond the range of a double (about ±1.8e308)");
+        }
+        if (failure.id >= 100 && failure.id < 200) {
+            // The position counts from 1 and points at the character that could not be read.
+            const std::size_t offset = failure.position == 0 ? 0 : failure.position - 1;
+            const TextPosition position = text_position(text, offset);
+            throw InputError(source + ":" + std::to_string(position.line) + ":" +
+                             std::to_string(position.column) +
+                             ": JSON syntax error: " + parse_error_reason(failure.what));
+        }
+        throw InputError(source + ": " + (failure.path.empty() ? "" : failure.path + ": ") +
+                         "cannot read JSON: " + parse_error_reason(failure.what));
+    }
+    if (!valid) {
+        throw InputError(source + ": cannot read JSON");
+    }
+    // The text is valid JSON without duplicate keys: build the document.
+    try {
+        return Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/true,
+                           /*ignore_comments=*/true);
     } catch (const Json::exception& error) {
-        const std::string path = failing_path(frames);
-        throw InputError(source + ": " + (path.empty() ? "" : path + ": ") +
-                         "cannot read JSON: " + parse_error_reason(error.what()));
+        throw InputError(source + ": cannot read JSON: " + parse_error_reason(error.what()));
     }
 }
 

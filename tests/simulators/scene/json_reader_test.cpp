@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <chrono>
 #include <string>
 
 #include "libcompute/runtime/error.hpp"
@@ -43,8 +44,8 @@ TEST(JsonReaderChecks, AtNodeNamesThePathOfLowerLayerErrors) {
     EXPECT_EQ(at_node(entry, [] { return 7; }), 7);
 }
 
-// nlohmann refuses numbers beyond a double with out_of_range (no byte offset): the message still
-// names the file, the line and column of the number, and the JSON path.
+// nlohmann refuses numbers beyond a double with out_of_range rather than a parse error: the
+// message still names the file, the line and column of the number, and the JSON path.
 TEST(JsonReaderParse, NumbersBeyondTheRangeOfADoubleNameTheirPath) {
     EXPECT_THAT([] { parse_json(R"({"version": 1e400})", "s.json"); },
                 testing::ThrowsMessage<InputError>(
@@ -54,11 +55,29 @@ TEST(JsonReaderParse, NumbersBeyondTheRangeOfADoubleNameTheirPath) {
                 testing::ThrowsMessage<InputError>(
                     "s.json:2:2: a.b[2]: number -1e400 is beyond the range of a double (about "
                     "±1.8e308)"));
-    // The same token twice: no position rather than a wrong one.
-    EXPECT_THAT([] { parse_json(R"({"x": [1e309, 1e309]})", "s.json"); },
+    // The same token twice: the position is that of the one that failed.
+    EXPECT_THAT([] { parse_json(R"({"x": [1e30, 1e309, 1e309]})", "s.json"); },
                 testing::ThrowsMessage<InputError>(
-                    "s.json: x[0]: number 1e309 is beyond the range of a double (about "
+                    "s.json:1:14: x[1]: number 1e309 is beyond the range of a double (about "
                     "±1.8e308)"));
+}
+
+// A long array is read in linear time (nlohmann's callback parser rescanned the array after each
+// element: 10^6 spheres took hours). 2·10^5 objects: about 0.3 s in an optimised build; the
+// quadratic rescans would need 2·10^10 steps.
+TEST(JsonReaderParse, ALongArrayOfObjectsIsReadInLinearTime) {
+    std::string text = "{\"spheres\": [";
+    for (int i = 0; i < 200'000; ++i) {
+        text += (i == 0 ? "" : ",") + std::string("{\"position\": [1, 2, 3]}");
+    }
+    text += "]}";
+    const auto start = std::chrono::steady_clock::now();
+    const Json parsed = parse_json(text, "long.json");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(parsed.at("spheres").size(), 200'000u);
+    // A generous bound for loaded machines and sanitizer builds (30× the optimised time).
+    EXPECT_LT(seconds, 10.0);
 }
 
 TEST(JsonReaderChecks, FloatsRefuseValuesThatUnderflow) {
