@@ -148,10 +148,15 @@ void build_blaming_keys(const JsonNode& node, Build build) {
     try {
         build();
     } catch (const DerivedParameterError& error) {
-        const JsonNode key = blamed_key(node, {"spacing", "speed_of_sound"});
+        // The tank comes from the geometry keys, everything else from the spacing and c0.
+        const JsonNode key =
+            error.parameter == "domain_max"
+                ? blamed_key(node, {"tank_length", "tank_height", "tank_width", "depth", "width",
+                                    "height"})
+                : blamed_key(node, {"spacing", "speed_of_sound"});
         const bool defaults = key.path() == node.path();
         const std::string name = key.path().substr(key.path().rfind('.') + 1);
-        key.fail((defaults ? std::string("the default spacing and speed of sound give ")
+        key.fail((defaults ? std::string("the generator's defaults give ")
                            : name + " " + key.describe() + " gives ") +
                  error.what() + "; the data model stores SPH parameters as float");
     }

@@ -128,6 +128,12 @@ TEST(SphScene, ADerivedParameterAFloatCannotHoldIsBlamedOnTheSpacing) {
                     "s\\.json: sph\\.spacing: spacing 1e-15 gives the SPH parameter particle_mass "
                     "= [0-9.e-]+, outside the range of a 32-bit float \\(1\\.17549e-38 to "
                     "3\\.40282e\\+38\\); the data model stores SPH parameters as float"));
+    // A tank a float cannot hold is blamed on the tank's key.
+    EXPECT_EQ(error_of(R"({"version": 1, "simulator": "sph",
+        "sph": {"generator": "dam_break", "tank_length": 1e39}})"),
+              "s.json: sph.tank_length: tank_length 1e+39 gives the SPH parameter domain_max = "
+              "1e+39, outside the range of a 32-bit float (1.17549e-38 to 3.40282e+38); the data "
+              "model stores SPH parameters as float");
     // An override that rounds to 0 as a float is refused at the key the user set.
     EXPECT_EQ(error_of(R"({"version": 1, "simulator": "sph",
         "sph": {"generator": "dam_break", "parameters": {"dt": 1e-300}}})"),
