@@ -296,6 +296,7 @@ struct GeneratorInput {
     const DataSet& data_set;
     const std::string& group_name;  // the sphere ObjectGroup being filled
     const scene::LoadOptions& options;
+    std::uint64_t earlier_host_bytes;  // the data sets loaded before this one
     scene::ProgressThrottle& progress;
     std::uint64_t seed;
     // Independent streams of the seed (generators.hpp): radii, velocities, position jitter.
@@ -321,8 +322,9 @@ std::string count_text(double count) {
 void check_sphere_memory(const JsonNode& blame, double count, const GeneratorInput& in) {
     const double total = count + static_cast<double>(in.state.balls.size());
     const scene::ParticleCost cost = scene::particle_cost(in.data_set.group(in.group_name));
-    const scene::MemoryEstimate estimate =
-        scene::estimate_particles(cost, total, kLoaderBytesPerSphere);
+    scene::MemoryEstimate estimate = scene::estimate_particles(cost, total, kLoaderBytesPerSphere);
+    const double per_sphere = static_cast<double>(estimate.host_bytes) / total;
+    estimate.host_bytes += in.earlier_host_bytes;
     const bool given = in.options.host_memory_limit != 0;
     const std::uint64_t limit =
         given ? in.options.host_memory_limit : scene::physical_memory_bytes();
@@ -332,14 +334,18 @@ void check_sphere_memory(const JsonNode& blame, double count, const GeneratorInp
     if (reason.empty()) {
         return;
     }
-    const double per_sphere = static_cast<double>(estimate.host_bytes) / total;
-    blame.fail(count_text(count) + " spheres" +
+    const double room = static_cast<double>(limit) - static_cast<double>(in.earlier_host_bytes);
+    blame.fail(count_text(count) + (count == 1 ? " sphere" : " spheres") +
                (in.state.balls.empty()
                     ? std::string()
                     : " (and the " + std::to_string(in.state.balls.size()) + " placed before)") +
+               (in.earlier_host_bytes == 0
+                    ? std::string()
+                    : " (with " + scene::text_bytes(static_cast<double>(in.earlier_host_bytes)) +
+                          " for the data sets before)") +
                " need " + reason + " (about " + scene::text_bytes(per_sphere) +
-               " per sphere); about " +
-               count_text(std::floor(static_cast<double>(limit) / per_sphere)) + " fit in all");
+               " per sphere); about " + count_text(std::floor(std::max(room, 0.0) / per_sphere)) +
+               " fit in all");
 }
 
 // The data model stores masses as float and the kernels compute the moment of inertia
@@ -848,9 +854,10 @@ void read_group(const JsonNode& node, DataSet& data_set, SceneDataSet& state, sc
     }
     const bool separate = generator.has("separate") && generator.at("separate").boolean();
     scene::ProgressThrottle progress(options.progress, node.path(), 0);
-    const GeneratorInput input{node,     generator,     defaults,        state,
-                               data_set, group,         options,         progress,
-                               seed,     radius_random, velocity_random, jitter_random};
+    const std::uint64_t earlier = scene::estimate_scene_memory(scene).host_bytes;
+    const GeneratorInput input{node,          generator,       defaults,     state,    data_set,
+                               group,         options,         earlier,      progress, seed,
+                               radius_random, velocity_random, jitter_random};
     if (defaults.radius) {  // the extremes of the group's radii with its material
         const JsonNode radius = node.at("radius");
         for (const double r : {defaults.radius->min, defaults.radius->largest()}) {
