@@ -606,10 +606,10 @@ struct Generator {
     // random_fill draws around the spheres placed before and counts its overlaps itself; the
     // others' are counted afterwards, against everything placed before.
     bool counts_own_overlaps = false;
-    std::string_view overlap_advice = {};  // appended to the overlap warning
     // The user gives the positions ("separate": true may push deep overlaps apart); the other
     // generators never make deep overlaps among their own spheres.
     bool explicit_positions = false;
+    std::string_view overlap_advice = {};  // appended to the overlap warning
     std::vector<Sphere> (*place)(const GeneratorInput&, scene::GeneratorReport&) = nullptr;
 };
 
@@ -769,15 +769,16 @@ OverlapCount check_overlaps(const GeneratorInput& in, const Generator& kind, boo
                         ? "; move it, or set \"separate\": true in " + in.group.path() +
                               ".generator to push such spheres apart"
                         : "; move the generator's region away from the spheres placed before";
-                throw scene::InputError(
-                    in.group.source() + ": " + label + ": " +
-                    (contact.coincident
-                         ? "coincides with " + other + " (both at " + text(b.centre) + ")"
-                         : "overlaps " + other + " by " + text(contact.ratio) +
+                std::string message = in.group.source() + ": " + label + ": ";
+                if (contact.coincident) {
+                    message += "coincides with " + other + " (both at " + text(b.centre) + ")";
+                } else {
+                    message += "overlaps " + other + " by " + text(contact.ratio) +
                                " of the smaller radius, more than the limit of " +
                                text(overlap_limit()) +
-                               " (the DEM's overlap guard would stop the first step)") +
-                    advice);
+                               " (the DEM's overlap guard would stop the first step)";
+                }
+                throw scene::InputError(message + advice);
             }
             b = separated(grid, b, in, label);
             spheres[i].position = b.centre;

@@ -36,8 +36,9 @@ struct MemoryEstimate {
 // The broad phase's device buffers per particle (hash_grid, the largest of the methods): sorted
 // cell keys and ids (2 × 4), sorted position and position_low (2 × 16), sorted radius (4), list
 // counts (4) and the neighbour lists at their initial capacity of 32 entries (32 × 4).
-inline constexpr std::uint64_t kBroadphaseBytesPerParticle = 2 * 4 + 2 * 16 + 4 + 4 + 32 * 4;
-inline constexpr std::uint64_t kNeighbourListBytesPerParticle = 32 * 4;
+inline constexpr std::uint64_t kNeighbourListBytesPerParticle = std::uint64_t{32} * 4;
+inline constexpr std::uint64_t kBroadphaseBytesPerParticle =
+    std::uint64_t{2 * 4 + 2 * 16 + 4 + 4} + kNeighbourListBytesPerParticle;
 
 // `count` particles of `cost`. Host: the attributes three times over (the storage, the slack of
 // its growth by doubling, the initial state captured for reset) plus `loader_bytes` per particle
