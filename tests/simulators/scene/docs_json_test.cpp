@@ -1,7 +1,8 @@
 // docs_json_test.cpp — every JSON example of the documentation loads as written.
 //
 // The ```json blocks of docs/*.md are found when the test runs, so a new block is covered
-// without touching this file; docs/examples/*.json are loaded as files. A block that is
+// without touching this file; docs/examples/*.json are loaded as files. Each scene is loaded and
+// its simulator started for one step, as `viper run` would. A block that is
 // deliberately a piece of a scene (a section such as "labsphere": {...}) is marked by the line
 // `<!-- fragment -->` just before its fence: it must still be valid JSON once wrapped in { }.
 #include <gmock/gmock.h>
@@ -14,8 +15,12 @@
 #include <vector>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/dem/dem_simulator.hpp"
+#include "libcompute/simulators/labsphere/labsphere_data.hpp"
 #include "libcompute/simulators/scene/json_reader.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
+#include "libcompute/simulators/sph/sph_simulator.hpp"
+#include "support/test_context.hpp"
 
 namespace viper::scene {
 namespace {
@@ -67,12 +72,35 @@ std::vector<JsonBlock> json_blocks(const std::filesystem::path& markdown) {
     return blocks;
 }
 
+// Starts the scene's simulator on its data sets with the scene's program and runs one step, as
+// `viper run` would: the simulators refuse what the loader cannot know about (a DEM sphere group
+// other than "spheres", the fast program for LabSphere objects).
+// The program is the scene's, else viper run's default: fast, thesis for LabSphere objects.
+void run_one_step(Scene scene) {
+    bool labsphere = false;
+    for (const DataSet& set : scene.data_sets.all()) {
+        labsphere = labsphere || labsphere::has_labsphere_objects(set);
+    }
+    const std::string name = scene.run.program.value_or(labsphere ? "thesis" : "fast");
+    if (scene.simulator == "sph") {
+        const auto& steps = program_steps(sph::SphSimulator::named_programs(), name, "SPH");
+        sph::SphSimulator simulator(testing::test_context(), std::move(scene.data_sets));
+        simulator.control_sequence().program(steps);
+        simulator.run_iterations(1);
+        return;
+    }
+    const auto& steps = program_steps(dem::DemSimulator::named_programs(), name, "DEM");
+    dem::DemSimulator simulator(testing::test_context(), std::move(scene.data_sets));
+    simulator.control_sequence().program(steps);
+    simulator.run_iterations(1);
+}
+
 std::string error_of(const JsonBlock& block) {
     try {
         if (block.fragment) {
             parse_json("{" + block.text + "}", block.where);
         } else {
-            parse_scene(block.text, block.where);
+            run_one_step(parse_scene(block.text, block.where));
         }
     } catch (const Error& error) {
         return error.what();
@@ -90,7 +118,7 @@ TEST(DocsJson, EveryJsonBlockOfTheDocsLoads) {
         for (const JsonBlock& block : json_blocks(entry.path())) {
             (block.fragment ? fragments : scenes) += 1;
             EXPECT_EQ(error_of(block), "")
-                << block.where << ": this ```json block does not load as a scene. Fix it, or, "
+                << block.where << ": this ```json block does not load and run as a scene. Fix it, or, "
                 << "if it is deliberately a piece of a scene, put the line `" << kFragmentMark
                 << "` before its fence (it must then be valid JSON inside { }).";
         }
@@ -108,7 +136,7 @@ TEST(DocsJson, EveryExampleSceneFileLoads) {
             continue;
         }
         ++files;
-        EXPECT_NO_THROW(load_scene(entry.path())) << entry.path();
+        EXPECT_NO_THROW(run_one_step(load_scene(entry.path()))) << entry.path();
     }
     EXPECT_GE(files, 4u);  // labsphere, sph_dam_break, sph_drop, sph_hydrostatic
 }
