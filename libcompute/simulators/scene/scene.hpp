@@ -91,7 +91,7 @@ struct Scene {
 
 // How a long generation reports itself (a random fill of 10^7 spheres takes minutes).
 struct GenerationProgress {
-    std::string_view path;  // the group entry, "datasets[0].groups[1]" (SPH: "sph")
+    std::string_view path;  // the group entry, "datasets[0].groups[1]"; valid during the call
     double fraction = 0;    // of its particles placed, 0 … 1
     std::size_t placed = 0;
     std::size_t requested = 0;
