@@ -8,6 +8,7 @@ option(VIPER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(VIPER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VIPER_BUILD_BENCHMARKS "Build the Google Benchmark suites (bench/)" ON)
 option(VIPER_BUILD_VIEWER "Build the OpenGL viewer (viewer/, `viper view`)" ON)
+option(VIPER_BUILD_FUZZERS "Build the libFuzzer targets (fuzz/, clang only: the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,14 +45,17 @@ if(VIPER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(VIPER_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(fuzz)
+endif()
 
 # ---- install + package config so other projects can find_package(viper) --------------------------
 include(CMakePackageConfigHelpers)
-set(VIPER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/viper)
-install(EXPORT viperTargets NAMESPACE viper:: DESTINATION ${VIPER_CMAKE_DIR})
+# (each library's targets are exported by viper_add_library, cmake/ViperLibrary.cmake)
 configure_package_config_file(cmake/viperConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/viperConfig.cmake INSTALL_DESTINATION ${VIPER_CMAKE_DIR}
-  PATH_VARS CMAKE_INSTALL_DATADIR)
+  PATH_VARS CMAKE_INSTALL_DATADIR CMAKE_INSTALL_INCLUDEDIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/viperConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/viperConfig.cmake

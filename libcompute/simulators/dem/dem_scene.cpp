@@ -19,6 +19,7 @@
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
 #include "libcompute/simulators/dem/dem_fast_step.hpp"
+#include "libcompute/simulators/dem/from_file_generator.hpp"
 #include "libcompute/simulators/labsphere/labsphere_scene.hpp"
 #include "libcompute/simulators/scene/contact_estimates.hpp"
 #include "libcompute/simulators/scene/progress.hpp"
@@ -638,6 +639,17 @@ const Generator kGenerators[] = {
      .keys = {"spheres", "separate"},
      .explicit_positions = true,
      .place = place_list},
+    {.type = "from_file",
+     .keys = kFromFileKeys,
+     .place =
+         [](const GeneratorInput& in, scene::GeneratorReport& report) {
+             return spheres_from_file(
+                 in.group, in.generator, in.state.domain, in.defaults.radius, in.radius_random,
+                 [&in](const Double3& centre, double radius) {
+                     return generated_sphere(in, centre, radius);
+                 },
+                 report);
+         }},
 };
 
 // The generator `type_node` names; else an error listing the valid types.
@@ -768,6 +780,8 @@ OverlapCount check_overlaps(const GeneratorInput& in, const Generator& kind, boo
                     kind.explicit_positions
                         ? "; move it, or set \"separate\": true in " + in.group.path() +
                               ".generator to push such spheres apart"
+                    : kind.type == "from_file"
+                        ? "; fix the positions in the file, or move the spheres placed before"
                         : "; move the generator's region away from the spheres placed before";
                 std::string message = in.group.source() + ": " + label + ": ";
                 if (contact.coincident) {

@@ -6,6 +6,7 @@
 #include "libcompute/simulators/output/checkpoint.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -16,7 +17,9 @@
 #include <utility>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/dem/dem_data.hpp"
 #include "libcompute/simulators/output/atomic_file.hpp"
+#include "libcompute/simulators/sph/sph_data.hpp"
 
 namespace viper::output {
 
@@ -315,6 +318,19 @@ GroupRecord read_group(Reader& r, const std::string& set, const std::string& wha
         }
         g.attributes.push_back(std::move(a));
     }
+    // The sizes are only backed by bytes through the attributes: a group restores by adding
+    // that many objects, so a size no attribute holds would allocate (or loop) for nothing.
+    std::uint64_t largest_initial = 0;
+    for (const AttributeRecord& a : g.attributes) {
+        largest_initial = std::max(largest_initial, a.initial_count);
+    }
+    if (g.attributes.empty() && (g.size != 0 || g.initial_size != 0)) {
+        r.corrupt(label + " has " + std::to_string(g.size) + " objects but no attribute");
+    }
+    if (g.has_initial && g.initial_size > largest_initial) {
+        r.corrupt(label + " has an initial size of " + std::to_string(g.initial_size) +
+                  " objects but its attributes hold at most " + std::to_string(largest_initial));
+    }
     return g;
 }
 
@@ -576,6 +592,39 @@ Checkpoint load_checkpoint(const std::filesystem::path& path) {
         std::span<const std::byte>(reinterpret_cast<const std::byte*>(content.data()),
                                    content.size()),
         path.string());
+}
+
+std::string scene_content_hash(const DataSets& data_sets) {
+    const std::vector<std::byte> bytes = serialize_checkpoint(data_sets, {});
+    return hex(fnv1a64(std::span<const std::byte>(bytes).subspan(kCheckpointHeaderSize)));
+}
+
+void validate_checkpoint(const Checkpoint& checkpoint, std::string_view source_name) {
+    const std::string source(source_name);
+    const auto& meta = checkpoint.meta;
+    // Beyond 2^53 the double clock cannot tell steps apart, and no run gets near it.
+    constexpr std::uint64_t kLastStep = std::uint64_t{1} << 53;
+    if (meta.step > kLastStep)
+        throw Error(source + ": meta: step " + std::to_string(meta.step) +
+                    " is beyond 2^53, which no run reaches (a damaged or forged checkpoint)");
+    if (!std::isfinite(meta.time) || meta.time < 0)
+        throw Error(source + ": meta: time must be finite and >= 0 (got " +
+                    std::to_string(meta.time) + ")");
+    const auto record = meta.values.find(kMetaSimulator);
+    const std::string simulator = record == meta.values.end() ? "dem" : record->second;
+    for (const DataSet& set : checkpoint.data_sets.all()) {
+        try {
+            if (simulator == "dem")
+                dem::validate_dem_data_set(set);
+            else if (simulator == "sph")
+                sph::validate_sph_data_set(set);
+            else
+                throw Error("meta: simulator '" + simulator +
+                            "' is none this viper knows (dem, sph)");
+        } catch (const Error& error) {
+            throw Error(source + ": " + error.what());
+        }
+    }
 }
 
 }  // namespace viper::output

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/output/atomic_file.hpp"
 
 namespace viper::output {
 
@@ -41,7 +42,9 @@ class SeriesWriter final : public FrameWriter {
         : format_(format),
           directory_(std::move(directory)),
           scene_(std::move(scene)),
-          options_(std::move(options)) {
+          options_(std::move(options)),
+          lock_(directory_),
+          removed_leftovers_(remove_abandoned_temporaries(directory_)) {
         if (format_ == Format::Vtp) {
             pvd_ = read_pvd(pvd_path());
         }
@@ -75,9 +78,13 @@ class SeriesWriter final : public FrameWriter {
             case Format::LammpsDump:
                 write_lammps_dump(path, data_set, spheres, frame);
                 break;
-            case Format::ExtendedXyz:
-                write_extended_xyz(path, data_set, spheres, frame);
+            case Format::ExtendedXyz: {
+                const auto species = options_.species.find(data_set.name());
+                write_extended_xyz(path, data_set, spheres, frame,
+                                   species == options_.species.end() ? std::vector<std::string>{}
+                                                                     : species->second);
                 break;
+            }
             case Format::Csv:
                 write_csv(path, spheres);
                 break;
@@ -89,6 +96,10 @@ class SeriesWriter final : public FrameWriter {
     std::filesystem::path series_path() const override {
         return format_ == Format::Vtp ? pvd_path() : std::filesystem::path{};
     }
+    const std::vector<std::filesystem::path>& removed_leftovers() const override {
+        return removed_leftovers_;
+    }
+    const std::string& lock_unavailable() const override { return lock_.unavailable(); }
 
   private:
     std::filesystem::path pvd_path() const { return directory_ / (scene_ + ".pvd"); }
@@ -97,6 +108,8 @@ class SeriesWriter final : public FrameWriter {
     std::filesystem::path directory_;
     std::string scene_;
     WriterOptions options_;
+    DirectoryLock lock_;  // before anything reads or writes the folder
+    std::vector<std::filesystem::path> removed_leftovers_;
     std::vector<PvdEntry> pvd_;
 };
 
