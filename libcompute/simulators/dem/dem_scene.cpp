@@ -326,12 +326,9 @@ void check_sphere_memory(const JsonNode& blame, double count, const GeneratorInp
     scene::MemoryEstimate estimate = scene::estimate_particles(cost, total, kLoaderBytesPerSphere);
     const double per_sphere = static_cast<double>(estimate.host_bytes) / total;
     estimate.host_bytes += in.earlier_host_bytes;
-    const bool given = in.options.host_memory_limit != 0;
-    const std::uint64_t limit =
-        given ? in.options.host_memory_limit : scene::physical_memory_bytes();
-    const std::string reason = scene::host_shortfall(
-        estimate, limit,
-        given ? "the memory limit (LoadOptions::host_memory_limit)" : "physical memory");
+    const scene::HostLimit host = scene::host_memory_limit(in.options.host_memory_limit);
+    const std::uint64_t limit = host.bytes;
+    const std::string reason = scene::host_shortfall(estimate, limit, host.what);
     if (reason.empty()) {
         return;
     }

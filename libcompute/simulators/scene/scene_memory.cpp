@@ -1,6 +1,7 @@
 // scene_memory.cpp — see scene_memory.hpp.
 #include "libcompute/simulators/scene/scene_memory.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -103,6 +104,20 @@ std::string about(std::uint64_t bytes) {
     return (bytes == UINT64_MAX ? "more than " : "about ") + text_bytes(static_cast<double>(bytes));
 }
 }  // namespace
+
+HostLimit host_memory_limit(std::uint64_t requested) {
+    if (requested != 0) {
+        return {requested, "the memory limit (LoadOptions::host_memory_limit)"};
+    }
+    HostLimit limit{physical_memory_bytes(), "physical memory"};
+    rlimit address_space{};
+    if (getrlimit(RLIMIT_AS, &address_space) == 0 && address_space.rlim_cur != RLIM_INFINITY &&
+        (limit.bytes == 0 || address_space.rlim_cur < limit.bytes)) {
+        limit = {static_cast<std::uint64_t>(address_space.rlim_cur),
+                 "the address-space limit (ulimit -v)"};
+    }
+    return limit;
+}
 
 std::string host_shortfall(const MemoryEstimate& estimate, std::uint64_t host_limit,
                            std::string_view what_limit) {

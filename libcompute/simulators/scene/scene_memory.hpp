@@ -54,6 +54,15 @@ MemoryEstimate estimate_data_set_memory(const DataSet& data_set);
 // Physical memory of this machine (sysconf), 0 when unknown.
 std::uint64_t physical_memory_bytes();
 
+// The host memory a scene may use and what that limit is, for messages: `requested` bytes if
+// not 0 (LoadOptions::host_memory_limit), else the smaller of the physical memory and the
+// process's address-space limit (ulimit -v, RLIMIT_AS).
+struct HostLimit {
+    std::uint64_t bytes = 0;  // 0: unknown, not checked
+    std::string what;         // "physical memory", "the address-space limit (ulimit -v)", …
+};
+HostLimit host_memory_limit(std::uint64_t requested);
+
 // "" when `estimate` fits `host_limit` bytes (0: no limit), else what it needs, for a message
 // "… need <this>": "about 31.2 GB of host memory, more than the 24.6 GB of physical memory".
 std::string host_shortfall(const MemoryEstimate& estimate, std::uint64_t host_limit,

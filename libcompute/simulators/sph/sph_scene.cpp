@@ -122,11 +122,9 @@ void check_particle_memory(const JsonNode& node, double particles,
     DataSet layout("layout");
     const scene::ParticleCost cost = scene::particle_cost(add_fluid_group(layout));
     const scene::MemoryEstimate estimate = scene::estimate_particles(cost, particles);
-    const bool given = options.host_memory_limit != 0;
-    const std::uint64_t limit = given ? options.host_memory_limit : scene::physical_memory_bytes();
-    const std::string reason = scene::host_shortfall(
-        estimate, limit,
-        given ? "the memory limit (LoadOptions::host_memory_limit)" : "physical memory");
+    const scene::HostLimit host = scene::host_memory_limit(options.host_memory_limit);
+    const std::uint64_t limit = host.bytes;
+    const std::string reason = scene::host_shortfall(estimate, limit, host.what);
     if (reason.empty())
         return;
     const std::string count = std::isfinite(particles) ? scene::text(particles) : "more than 1e308";
@@ -149,11 +147,10 @@ void build_blaming_keys(const JsonNode& node, Build build) {
         build();
     } catch (const DerivedParameterError& error) {
         // The tank comes from the geometry keys, everything else from the spacing and c0.
-        const JsonNode key =
-            error.parameter == "domain_max"
-                ? blamed_key(node, {"tank_length", "tank_height", "tank_width", "depth", "width",
-                                    "height"})
-                : blamed_key(node, {"spacing", "speed_of_sound"});
+        const JsonNode key = error.parameter == "domain_max"
+                                 ? blamed_key(node, {"tank_length", "tank_height", "tank_width",
+                                                     "depth", "width", "height"})
+                                 : blamed_key(node, {"spacing", "speed_of_sound"});
         const bool defaults = key.path() == node.path();
         const std::string name = key.path().substr(key.path().rfind('.') + 1);
         key.fail((defaults ? std::string("the generator's defaults give ")

@@ -2,8 +2,12 @@
 // particle from the data model's layout, the host and device limits and their messages.
 #include "libcompute/simulators/scene/scene_memory.hpp"
 
+#include <sys/resource.h>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
@@ -79,6 +83,26 @@ TEST(MemoryLimits, MessagesNameTheEstimateAndTheLimit) {
     EXPECT_GT(physical_memory_bytes(), 0u);
     EXPECT_EQ(text_bytes(312), "312 bytes");
     EXPECT_EQ(text_bytes(6.5e9), "6.5 GB");
+}
+
+TEST(MemoryLimits, TheHostLimitIsTheSmallerOfPhysicalMemoryAndTheAddressSpace) {
+    EXPECT_EQ(host_memory_limit(1000).bytes, 1000u);
+    EXPECT_EQ(host_memory_limit(1000).what, "the memory limit (LoadOptions::host_memory_limit)");
+    rlimit saved{};
+    ASSERT_EQ(getrlimit(RLIMIT_AS, &saved), 0);
+    // Half the physical memory: the soft limit only bounds new mappings, and none is made until
+    // it is restored.
+    const rlim_t lowered = physical_memory_bytes() / 2;
+    if (lowered == 0 || (saved.rlim_max != RLIM_INFINITY && saved.rlim_max < lowered)) {
+        GTEST_SKIP() << "no physical memory size, or a hard address-space limit below half of it";
+    }
+    rlimit low = saved;
+    low.rlim_cur = saved.rlim_cur == RLIM_INFINITY ? lowered : std::min(saved.rlim_cur, lowered);
+    ASSERT_EQ(setrlimit(RLIMIT_AS, &low), 0);
+    const HostLimit limit = host_memory_limit(0);
+    ASSERT_EQ(setrlimit(RLIMIT_AS, &saved), 0);  // restored before any assertion can return
+    EXPECT_EQ(limit.bytes, low.rlim_cur);
+    EXPECT_EQ(limit.what, "the address-space limit (ulimit -v)");
 }
 
 }  // namespace
