@@ -209,11 +209,12 @@ TEST(Scene, LatticeCountAndJitterKeepSpheresApart) {
 TEST(Scene, LaterGeneratorsReportOverlapsWithEarlierSpheres) {
     const Scene scene = parse_scene(scene_with_groups(R"(
             { "radius": 0.5, "generator": { "type": "single", "position": [5, 5, 5] } },
-            { "radius": 0.5, "generator": { "type": "single", "position": [5.5, 5, 5] } })"),
+            { "radius": 0.5, "generator": { "type": "single", "position": [5.8, 5, 5] } })"),
                                     "scene.json");
+    // An overlap of 0.2 = 0.4 R, within the DEM's limit of 0.5 R (deeper ones are refused).
     ASSERT_EQ(scene.reports.size(), 2u);
     EXPECT_EQ(scene.reports[1].placed_with_overlap, 1u);
-    EXPECT_NEAR(scene.reports[1].max_overlap, 0.5, 1e-9);
+    EXPECT_NEAR(scene.reports[1].max_overlap, 0.2, 1e-9);
     ASSERT_EQ(scene.warnings.size(), 1u);
     EXPECT_THAT(scene.warnings[0],
                 AllOf(StartsWith("scene.json: datasets[0].groups[1]: 1 of 1 spheres overlap")));
@@ -598,6 +599,28 @@ TEST(SceneErrors, SyntaxErrorsExplainWhatWasExpected) {
         error_of("{\n  \"version\": 1,\n  \"datasets\": [ { \"name\": \"a\", } ]\n}");
     EXPECT_THAT(message, HasSubstr("expected string literal"));
     EXPECT_THAT(message, testing::Not(HasSubstr("json.exception")));
+}
+
+TEST(SceneErrors, NumbersBeyondADoubleAreRefusedAtTheirPath) {
+    EXPECT_EQ(error_of(R"({"version": 1e400})"),
+              "scene.json:1:13: version: number 1e400 is beyond the range of a double (about "
+              "±1.8e308)");
+    EXPECT_EQ(error_of(scene_with_groups(R"(
+            { "radius": 0.5, "generator": { "type": "random_fill", "count": 1e309 } })")),
+              "scene.json:14:77: datasets[0].groups[0].generator.count: number 1e309 is beyond "
+              "the range of a double (about ±1.8e308)");
+    EXPECT_THAT(error_of(R"({"version": 1, "datasets": [{"name": "a",
+                  "parameters": {"dt": -1e400}}]})"),
+                HasSubstr("scene.json:2:40: datasets[0].parameters.dt: number -1e400 is beyond"));
+}
+
+TEST(SceneErrors, FilesThatCannotBeReadAreNamed) {
+    const auto directory = std::filesystem::temp_directory_path();
+    EXPECT_THAT([&] { load_scene(directory); },
+                testing::ThrowsMessage<InputError>("cannot read scene file '" + directory.string() +
+                                                   "': it is a directory"));
+    EXPECT_THAT([&] { load_scene(directory / "viper_no_such_scene.json"); },
+                testing::ThrowsMessage<InputError>(HasSubstr("no such file")));
 }
 
 TEST(TextPosition, CountsLinesAndColumnsFromOne) {
