@@ -25,7 +25,6 @@
 #include "libcompute/simulators/output/checkpoint.hpp"
 #include "libcompute/simulators/output/frame_writer.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
-#include "libcompute/simulators/scene/scene_memory.hpp"
 
 namespace viper::cli {
 
@@ -332,20 +331,8 @@ void note_outputs(const RunOutputs& outputs, const std::vector<std::filesystem::
 }
 
 void run(const RunOptions& options) {
-    // Long generations (a random fill of 10^7 spheres) report on one stderr line; the loader
-    // calls at most every 0.25 s and once at the end, printed only after a report.
-    scene::LoadOptions load_options;
-    bool reported = false;
-    if (!options.quiet)
-        load_options.progress = [&reported](const scene::GenerationProgress& p) {
-            if (p.fraction >= 1 && !reported)
-                return;
-            std::cerr << "\r" << p.path << ": " << p.placed << " of " << p.requested << " placed"
-                      << (p.fraction >= 1 ? "\n" : "") << std::flush;
-            reported = p.fraction < 1;
-        };
-    scene::Scene loaded = options.scene.empty() ? scene::load_default_scene(load_options)
-                                                : scene::load_scene(options.scene, load_options);
+    // Long generations (a random fill of 10^7 spheres) report on one stderr line.
+    scene::Scene loaded = load_scene_for_simulation(options.scene, options.quiet);
     const std::string scene_summary = scene::summary(loaded);  // before the plan takes the data
     SimulationPlan plan = plan_simulation(loaded, options);
     RunOutputs outputs = choose_outputs(options, loaded, plan.particles, plan.simulator);
@@ -372,9 +359,6 @@ void run(const RunOptions& options) {
     ComputeContext context({.device = options.device, .profiling = false});
     std::cerr << "device: " << context.device().name << " (" << context.device().platform_name
               << ")\n";
-    scene::check_device_memory(scene::estimate_data_set_memory(plan.data_sets.active()),
-                               context.device().global_memory_bytes,
-                               context.device().max_allocation_bytes, loaded.source);
     const std::string particles = plan.particles;
     auto simulator = start_simulation(context, std::move(plan));
     const std::size_t count = simulator->data_sets().active().group(particles).size();

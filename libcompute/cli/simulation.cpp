@@ -9,6 +9,7 @@
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_simulator.hpp"
 #include "libcompute/simulators/labsphere/labsphere_data.hpp"
+#include "libcompute/simulators/scene/scene_memory.hpp"
 #include "libcompute/simulators/sph/sph_simulator.hpp"
 
 namespace viper::cli {
@@ -184,7 +185,26 @@ std::map<std::string, std::string> checkpoint_values(const SimulationPlan& plan)
             {output::kMetaSceneHash, plan.scene_hash}};
 }
 
+scene::Scene load_scene_for_simulation(const std::string& path, bool quiet) {
+    // The loader calls at most every kProgressInterval and once at the end; the end is printed
+    // only to finish a line already shown.
+    scene::LoadOptions options;
+    bool reported = false;
+    if (!quiet)
+        options.progress = [&reported](const scene::GenerationProgress& p) {
+            if (p.fraction >= 1 && !reported)
+                return;
+            std::cerr << "\r" << p.path << ": " << p.placed << " of " << p.requested << " placed"
+                      << (p.fraction >= 1 ? "\n" : "") << std::flush;
+            reported = p.fraction < 1;
+        };
+    return path.empty() ? scene::load_default_scene(options) : scene::load_scene(path, options);
+}
+
 std::unique_ptr<ParticleSimulator> start_simulation(ComputeContext& context, SimulationPlan plan) {
+    scene::check_device_memory(scene::estimate_data_set_memory(plan.data_sets.active()),
+                               context.device().global_memory_bytes,
+                               context.device().max_allocation_bytes, plan.scene_source);
     ParticleOptions options;
     options.broadphase = plan.broadphase.method;
     options.rebuild = plan.broadphase.rebuild;

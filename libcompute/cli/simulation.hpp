@@ -65,6 +65,10 @@ struct SimulationPlan {
     std::string scene_name, scene_source, scene_hash;
 };
 
+// The scene file (the embedded default scene when `path` is empty). Unless quiet, a generation
+// that takes longer than scene::kProgressInterval reports on one stderr line.
+scene::Scene load_scene_for_simulation(const std::string& path, bool quiet);
+
 // Takes the scene's data sets. The program is the command line's, else the scene's
 // "run.program", else "fast" — but "thesis" for DEM data sets with LabSphere objects (the fast
 // program has no such steps; asking for fast explicitly gets the simulator's refusal), said on
@@ -80,7 +84,9 @@ void restart_from(const std::string& checkpoint, SimulationPlan& plan,
 std::map<std::string, std::string> checkpoint_values(const SimulationPlan& plan);
 
 // The plan's simulator on `context`, its clock at the plan's step and time. A restart does not
-// evaluate forces before the first step: the checkpoint holds them.
+// evaluate forces before the first step: the checkpoint holds them. Error, before anything is
+// allocated on the device, when the active data set's estimate (scene/scene_memory.hpp) exceeds
+// the device's global memory or its largest allocation.
 std::unique_ptr<ParticleSimulator> start_simulation(ComputeContext& context, SimulationPlan plan);
 
 // "DEM, program fast, neighbour search hash_grid (rebuild displacement, offset 0.3 r_max)".

@@ -105,8 +105,7 @@ void view(const ViewOptions& options) {
     viewer_options.start_simulation = !options.paused;
     viewer_options.present = !headless;
 
-    scene::Scene loaded =
-        options.scene.empty() ? scene::load_default_scene() : scene::load_scene(options.scene);
+    scene::Scene loaded = load_scene_for_simulation(options.scene, /*quiet=*/false);
     std::cerr << scene::summary(loaded);
     for (const auto& warning : loaded.warnings)
         std::cerr << "warning: " << warning << "\n";
