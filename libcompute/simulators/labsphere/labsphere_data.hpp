@@ -72,6 +72,10 @@ DoubleSphere double_sphere_boundary(const DataSet& data_set);  // Error if absen
 std::size_t add_wedge(DataSet& data_set, const Wedge& wedge);
 std::size_t add_sink(DataSet& data_set, const Sink& sink, std::string_view spheres = dem::kSpheres);
 
+// The rules above for the objects already in a data set (a loaded checkpoint's), and every
+// sphere's "captured" naming an existing sink. Error naming the group, element and field.
+void validate_labsphere(const DataSet& data_set, std::string_view spheres = dem::kSpheres);
+
 // True when the data set has any LabSphere object: the simulator then runs their steps.
 bool has_labsphere_objects(const DataSet& data_set);
 std::size_t wedge_count(const DataSet& data_set);

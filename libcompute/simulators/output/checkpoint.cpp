@@ -18,6 +18,7 @@
 
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
+#include "libcompute/simulators/labsphere/labsphere_data.hpp"
 #include "libcompute/simulators/output/atomic_file.hpp"
 #include "libcompute/simulators/sph/sph_data.hpp"
 
@@ -614,9 +615,10 @@ void validate_checkpoint(const Checkpoint& checkpoint, std::string_view source_n
     const std::string simulator = record == meta.values.end() ? "dem" : record->second;
     for (const DataSet& set : checkpoint.data_sets.all()) {
         try {
-            if (simulator == "dem")
+            if (simulator == "dem") {
                 dem::validate_dem_data_set(set);
-            else if (simulator == "sph")
+                labsphere::validate_labsphere(set);
+            } else if (simulator == "sph")
                 sph::validate_sph_data_set(set);
             else
                 throw Error("meta: simulator '" + simulator +

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/labsphere/labsphere_data.hpp"
 #include "libcompute/simulators/sph/sph_data.hpp"
 #include "simulators/output/output_test_support.hpp"
 
@@ -466,6 +467,51 @@ TEST(CheckpointValues, ImpossibleDemValuesAreRefusedNamingTheAttributeAndElement
     EXPECT_EQ(dem_error([](DataSet& set) { set.materials().attribute("density").set(1, -1.f); }),
               "state.ckp: data set 'pour', group 'materials', attribute 'density', element 1: "
               "must be > 0 (got -1)");
+}
+
+TEST(CheckpointValues, ImpossibleLabSphereObjectsAreRefusedNamingTheObject) {
+    // make_spheres plus a wedge, a sink and the double-sphere boundary, all valid; then one
+    // value each that add_wedge, add_sink or set_double_sphere_boundary would have refused.
+    const auto with_objects = [](DataSet& set) {
+        labsphere::add_wedge(set, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 1});
+        labsphere::add_sink(set, {{1000, 2000, 0}, 0.5, 1.0, 2.0});
+        labsphere::set_double_sphere_boundary(set, {{1000, 2000, 0}, 0, 50, 0});
+    };
+    const auto damaged = [&](const std::function<void(DataSet&)>& damage) {
+        return dem_error([&](DataSet& set) {
+            with_objects(set);
+            damage(set);
+        });
+    };
+    EXPECT_EQ(damaged([](DataSet&) {}), "(no error)");
+    EXPECT_EQ(damaged([](DataSet& set) {
+                  set.group(labsphere::kSinks).attribute("radius").set(0, Value{-1.f});
+              }),
+              "state.ckp: data set 'pour': group 'sinks': sink 0: radius must be > 0");
+    EXPECT_EQ(damaged([](DataSet& set) {
+                  set.group(labsphere::kWedges).attribute("corner_c").set(0, Float3{2, 0, 0});
+              }),
+              "state.ckp: data set 'pour': group 'wedges': wedge 0: corners are collinear "
+              "(degenerate triangle)");
+    EXPECT_EQ(damaged([](DataSet& set) {
+                  set.group(labsphere::kWedges).attribute("normal").set(0, Float3{1, 0, 0});
+              }),
+              "state.ckp: data set 'pour': group 'wedges': wedge 0: normal is not the unit "
+              "normal of its corners");
+    EXPECT_EQ(damaged([](DataSet& set) {
+                  set.group(labsphere::kWedges).attribute("material").set(0, std::uint32_t{5});
+              }),
+              "state.ckp: data set 'pour': group 'wedges': wedge 0: material 5 does not exist "
+              "(2 materials)");
+    EXPECT_EQ(
+        damaged([](DataSet& set) { set.parameters().set(labsphere::kBoundaryOuter, Value{-3.f}); }),
+        "state.ckp: data set 'pour': double-sphere boundary: radii must satisfy 0 <= "
+        "inner_radius < outer_radius (got 0.000000, -3.000000)");
+    EXPECT_EQ(damaged([](DataSet& set) {
+                  set.group(dem::kSpheres).attribute(labsphere::kCaptured).set(2, std::uint32_t{4});
+              }),
+              "state.ckp: data set 'pour': group 'spheres': element 2: captured 4 names sink 3 "
+              "of 1");
 }
 
 TEST(CheckpointValues, ImpossibleStepCountsAndTimesAreRefused) {
