@@ -53,7 +53,8 @@ build() {
   local targets=()
   if [ $# -gt 0 ]; then targets=(--target "$@"); fi
   cmake --preset "$preset" >/dev/null
-  cmake --build --preset "$preset" --parallel "$(nproc)" "${targets[@]}"
+  # One job more than cores keeps them busy while a job reads or writes.
+  cmake --build --preset "$preset" --parallel "$(($(nproc) + 1))" "${targets[@]}"
 }
 
 # Kernels compiled by PoCL are cached here instead of the shared ~/.cache/pocl.

@@ -9,21 +9,32 @@ include(GoogleTest)
 set(VIPER_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache")
 
 # How a GoogleTest executable is compiled and registered; every test executable goes through
-# here (this folder, golden/, viewer/).
-#  - Test code is harness code: it compiles at -O1 in optimised builds (1.7x faster to compile
-#    than -O3) and at -O0 under the sanitizers (2.3x faster than -O1, and the sanitizers see
-#    more), while the library it tests keeps the build type's flags. A folder whose tests run
-#    heavy host-side references passes HEAVY_HOST_CODE and keeps -O1 under the sanitizers.
+# here (this folder, golden/, viewer/). Test code is harness code, compiled for a short build
+# while the library it tests keeps the build type's flags (figures: one test file, 2 cores):
+#  - optimised builds: -Og (10 s against 13 s at -O1 and 21 s at -O3);
+#  - sanitizer builds: -O0 with AddressSanitizer alone (12 s against 18 s with UBSan too, and
+#    38 s at -O1). UBSan checks the library and the executables, whose code is compiled with it;
+#    a library template instantiated only in a test is not UB-checked there. A folder whose tests
+#    run heavy host-side code of their own passes HEAVY_HOST_CODE and keeps the build's level.
 #  - With VIPER_TEST_EACH_CASE (default) ctest runs every test case in its own process, so a
 #    failure is named by ctest. The asan preset turns it off: one process per executable saves
-#    the sanitizer start-up and the kernel builds of ~900 processes (gtest still names failures).
+#    the sanitizer start-up and the kernel builds of ~1000 processes (gtest still names failures).
+option(VIPER_TEST_PRECOMPILED_HEADERS "Precompile the GoogleTest headers of each test executable" ON)
 option(VIPER_TEST_EACH_CASE "Register every GoogleTest case with ctest (else one test per executable)" ON)
 function(viper_register_gtest target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "HEAVY_HOST_CODE" "TIMEOUT" "")
-  if(VIPER_SANITIZE AND NOT arg_HEAVY_HOST_CODE)
-    target_compile_options(${target} PRIVATE -O0)
-  elseif(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
-    target_compile_options(${target} PRIVATE -O1)
+  if(VIPER_SANITIZE)
+    target_compile_options(${target} PRIVATE -fno-sanitize=undefined)
+    if(NOT arg_HEAVY_HOST_CODE)
+      target_compile_options(${target} PRIVATE -O0)
+    endif()
+  elseif(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$" AND NOT arg_HEAVY_HOST_CODE)
+    target_compile_options(${target} PRIVATE -Og)
+  endif()
+  # GoogleTest and GoogleMock are parsed in every one of ~110 test files, twice in CI (ci and
+  # asan presets): once per executable instead (7% of the test build).
+  if(VIPER_TEST_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE <gmock/gmock.h> <gtest/gtest.h>)
   endif()
   if(VIPER_TEST_EACH_CASE)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
