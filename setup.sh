@@ -53,8 +53,7 @@ build() {
   local targets=()
   if [ $# -gt 0 ]; then targets=(--target "$@"); fi
   cmake --preset "$preset" >/dev/null
-  # One job more than cores keeps them busy while a job reads or writes.
-  cmake --build --preset "$preset" --parallel "$(($(nproc) + 1))" "${targets[@]}"
+  cmake --build --preset "$preset" --parallel "$(nproc)" "${targets[@]}"
 }
 
 # Kernels compiled by PoCL are cached here instead of the shared ~/.cache/pocl.

@@ -19,7 +19,6 @@ set(VIPER_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache")
 #  - With VIPER_TEST_EACH_CASE (default) ctest runs every test case in its own process, so a
 #    failure is named by ctest. The asan preset turns it off: one process per executable saves
 #    the sanitizer start-up and the kernel builds of ~1000 processes (gtest still names failures).
-option(VIPER_TEST_PRECOMPILED_HEADERS "Precompile the GoogleTest headers of each test executable" ON)
 option(VIPER_TEST_EACH_CASE "Register every GoogleTest case with ctest (else one test per executable)" ON)
 function(viper_register_gtest target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "HEAVY_HOST_CODE" "TIMEOUT" "")
@@ -30,11 +29,6 @@ function(viper_register_gtest target)
     endif()
   elseif(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$" AND NOT arg_HEAVY_HOST_CODE)
     target_compile_options(${target} PRIVATE -Og)
-  endif()
-  # GoogleTest and GoogleMock are parsed in every one of ~110 test files, twice in CI (ci and
-  # asan presets): once per executable instead (7% of the test build).
-  if(VIPER_TEST_PRECOMPILED_HEADERS)
-    target_precompile_headers(${target} PRIVATE <gmock/gmock.h> <gtest/gtest.h>)
   endif()
   if(VIPER_TEST_EACH_CASE)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
