@@ -223,8 +223,8 @@ void OverlapGrid::insert(const Ball& ball) {
     balls_.push_back(ball);
 }
 
-double OverlapGrid::max_overlap(const Ball& ball, double stop_above) const {
-    double worst = -std::numeric_limits<double>::infinity();
+template <typename Visit>
+void OverlapGrid::for_each_near(const Ball& ball, Visit&& visit) const {
     const auto centre_cell = cell(ball.centre);
     for (std::int64_t a = -1; a <= 1; ++a) {
         for (std::int64_t b = -1; b <= 1; ++b) {
@@ -239,49 +239,39 @@ double OverlapGrid::max_overlap(const Ball& ball, double stop_above) const {
                     const double dx = ball.centre[0] - other.centre[0];
                     const double dy = ball.centre[1] - other.centre[1];
                     const double dz = ball.centre[2] - other.centre[2];
-                    const double overlap =
-                        ball.radius + other.radius - std::sqrt(dx * dx + dy * dy + dz * dz);
-                    worst = std::max(worst, overlap);
-                    if (worst > stop_above) {
-                        return worst;
+                    if (!visit(index, std::sqrt(dx * dx + dy * dy + dz * dz))) {
+                        return;
                     }
                 }
             }
         }
     }
+}
+
+double OverlapGrid::max_overlap(const Ball& ball, double stop_above) const {
+    double worst = -std::numeric_limits<double>::infinity();
+    for_each_near(ball, [&](std::uint32_t index, double distance) {
+        worst = std::max(worst, ball.radius + balls_[index].radius - distance);
+        return worst <= stop_above;
+    });
     return worst;
 }
 
 OverlapGrid::Contact OverlapGrid::deepest(const Ball& ball) const {
     Contact contact;
-    const auto centre_cell = cell(ball.centre);
-    for (std::int64_t a = -1; a <= 1; ++a) {
-        for (std::int64_t b = -1; b <= 1; ++b) {
-            for (std::int64_t c = -1; c <= 1; ++c) {
-                const auto found = cells_.find(
-                    cell_key({centre_cell[0] + a, centre_cell[1] + b, centre_cell[2] + c}));
-                if (found == cells_.end()) {
-                    continue;
-                }
-                for (const std::uint32_t index : found->second) {
-                    const Ball& other = balls_[index];
-                    const double dx = ball.centre[0] - other.centre[0];
-                    const double dy = ball.centre[1] - other.centre[1];
-                    const double dz = ball.centre[2] - other.centre[2];
-                    const double distance = std::sqrt(dx * dx + dy * dy + dz * dz);
-                    const double smaller = std::min(ball.radius, other.radius);
-                    const double ratio = (ball.radius + other.radius - distance) / smaller;
-                    if (distance <= 1e-9 * smaller) {
-                        contact.coincident = true;
-                    }
-                    if (ratio > contact.ratio) {
-                        contact.ratio = ratio;
-                        contact.index = index;
-                    }
-                }
-            }
+    for_each_near(ball, [&](std::uint32_t index, double distance) {
+        const Ball& other = balls_[index];
+        const double smaller = std::min(ball.radius, other.radius);
+        const double ratio = (ball.radius + other.radius - distance) / smaller;
+        if (distance <= 1e-9 * smaller) {
+            contact.coincident = true;
         }
-    }
+        if (ratio > contact.ratio) {
+            contact.ratio = ratio;
+            contact.index = index;
+        }
+        return true;
+    });
     return contact;
 }
 

@@ -116,6 +116,10 @@ class OverlapGrid {
     std::uint64_t key(const Double3& centre) const;
     std::array<std::int64_t, 3> cell(const Double3& centre) const;
     static std::uint64_t cell_key(const std::array<std::int64_t, 3>& cell);
+    // Calls visit(index, distance) for every ball in the 27 cells around `ball` until it
+    // returns false.
+    template <typename Visit>
+    void for_each_near(const Ball& ball, Visit&& visit) const;
 
     double cell_size_;
     std::vector<Ball> balls_;
