@@ -197,6 +197,26 @@ std::size_t declared_count(const Lines& lines, std::size_t line, std::string_vie
     return static_cast<std::size_t>(count);
 }
 
+// Row `row` of the `count` declared on line `count_line`: its words, exactly `columns` of them
+// (`layout` names them in the message), or Error.
+std::vector<std::string_view> next_row(Lines& lines, std::size_t row, std::size_t count,
+                                       std::size_t count_line, std::size_t columns,
+                                       const std::string& layout) {
+    const auto line = lines.next();
+    if (!line) {
+        lines.fail_at(lines.number() + 1, "unexpected end of file: " + std::to_string(count) +
+                                              " atoms declared on line " +
+                                              std::to_string(count_line) + ", " +
+                                              std::to_string(row) + " rows found");
+    }
+    auto values = split_words(*line);
+    if (values.size() != columns) {
+        lines.fail("expected " + std::to_string(columns) + " values (" + layout + "), got " +
+                   std::to_string(values.size()));
+    }
+    return values;
+}
+
 // A radius from the file: > 0 and representable as the float the data set stores.
 double checked_radius(const Lines& lines, double radius, const std::string& field) {
     if (!(radius > 0) || radius > static_cast<double>(std::numeric_limits<float>::max())) {
@@ -372,19 +392,8 @@ ParticleFile parse_lammps_dump(std::string_view text, std::string_view source) {
     ParticleFile file;
     file.positions.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
-        const auto line = lines.next();
-        if (!line) {
-            lines.fail_at(lines.number() + 1, "unexpected end of file: " + std::to_string(count) +
-                                                  " atoms declared on line " +
-                                                  std::to_string(count_line) + ", " +
-                                                  std::to_string(i) + " rows found");
-        }
-        const auto values = split_words(*line);
-        if (values.size() != names.size()) {
-            lines.fail("expected " + std::to_string(names.size()) + " values (" +
-                       std::string(trim(item.substr(5))) + "), got " +
-                       std::to_string(values.size()));
-        }
+        const auto values =
+            next_row(lines, i, count, count_line, names.size(), std::string(trim(item.substr(5))));
         read_row(lines, values, names, map, file);
         if (scaled) {
             for (std::size_t c = 0; c < 3; ++c) {
@@ -534,18 +543,8 @@ ParticleFile parse_extended_xyz(std::string_view text, std::string_view source) 
     ParticleFile file;
     file.positions.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
-        const auto line = lines.next();
-        if (!line) {
-            lines.fail_at(lines.number() + 1, "unexpected end of file: " + std::to_string(count) +
-                                                  " atoms declared on line " +
-                                                  std::to_string(count_line) + ", " +
-                                                  std::to_string(i) + " rows found");
-        }
-        const auto values = split_words(*line);
-        if (values.size() != names.size()) {
-            lines.fail("expected " + std::to_string(names.size()) + " values (Properties=" +
-                       shown(properties) + "), got " + std::to_string(values.size()));
-        }
+        const auto values =
+            next_row(lines, i, count, count_line, names.size(), "Properties=" + shown(properties));
         read_row(lines, values, names, map, file);
     }
     return file;
