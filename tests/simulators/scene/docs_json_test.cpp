@@ -118,7 +118,8 @@ TEST(DocsJson, EveryJsonBlockOfTheDocsLoads) {
         for (const JsonBlock& block : json_blocks(entry.path())) {
             (block.fragment ? fragments : scenes) += 1;
             EXPECT_EQ(error_of(block), "")
-                << block.where << ": this ```json block does not load and run as a scene. Fix it, or, "
+                << block.where
+                << ": this ```json block does not load and run as a scene. Fix it, or, "
                 << "if it is deliberately a piece of a scene, put the line `" << kFragmentMark
                 << "` before its fence (it must then be valid JSON inside { }).";
         }
