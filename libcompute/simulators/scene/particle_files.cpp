@@ -619,12 +619,10 @@ bool starts_section(std::string_view line) {
     return !content.empty() && std::isalpha(static_cast<unsigned char>(content.front()));
 }
 
-ParticleFile parse_lammps_data(std::string_view text, std::string_view source) {
-    Lines lines(text, source);
-    lines.require("the title line");  // the first line is a title, always skipped
-    std::optional<std::size_t> count;
-    std::optional<std::string_view> section;
-    // Header: "N atoms", "N atom types", "xlo xhi", …, up to the first section keyword.
+// The next line of a LAMMPS data file with content (comment and blanks dropped), or nullopt at
+// the end of the file or at a section keyword, whose whole line is then left in `section`.
+std::optional<std::string_view> next_in_section(Lines& lines,
+                                                std::optional<std::string_view>& section) {
     while (const auto line = lines.next()) {
         const std::string_view content = trim(without_comment(*line));
         if (content.empty()) {
@@ -632,9 +630,21 @@ ParticleFile parse_lammps_data(std::string_view text, std::string_view source) {
         }
         if (starts_section(content)) {
             section = *line;
-            break;
+            return std::nullopt;
         }
-        const auto words = split_words(content);
+        return content;
+    }
+    return std::nullopt;
+}
+
+ParticleFile parse_lammps_data(std::string_view text, std::string_view source) {
+    Lines lines(text, source);
+    lines.require("the title line");  // the first line is a title, always skipped
+    std::optional<std::size_t> count;
+    std::optional<std::string_view> section;
+    // Header: "N atoms", "N atom types", "xlo xhi", …, up to the first section keyword.
+    while (const auto content = next_in_section(lines, section)) {
+        const auto words = split_words(*content);
         if (words.size() == 2 && words[1] == "atoms") {
             count = declared_count(lines, lines.number(), words[0], 7, "atoms");
         }
@@ -672,16 +682,8 @@ ParticleFile parse_lammps_data(std::string_view text, std::string_view source) {
             file.radii.reserve(*count);
         }
         std::size_t rows = 0;
-        while (const auto line = lines.next()) {
-            const std::string_view content = trim(without_comment(*line));
-            if (content.empty()) {
-                continue;
-            }
-            if (starts_section(content)) {
-                section = *line;
-                break;
-            }
-            const auto words = split_words(content);
+        while (const auto content = next_in_section(lines, section)) {
+            const auto words = split_words(*content);
             ++rows;
             if (atoms) {
                 if (rows > *count) {
