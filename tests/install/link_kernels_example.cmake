@@ -2,14 +2,7 @@
 # a machine as a client of viper::compute alone sees it (Eigen3 and nlohmann_json cannot be
 # found), builds it and runs it. The example loads an installed kernel through
 # viper_KERNEL_DIR, which must lie in PREFIX.
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  message("${out}${err}")
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "failed (${status}): ${ARGN}")
-  endif()
-  set(output "${out}${err}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
 
 file(REMOVE_RECURSE ${EXAMPLE_BUILD})
 run(${CMAKE_COMMAND} -S ${EXAMPLE_DIR} -B ${EXAMPLE_BUILD} -G ${GENERATOR}
