@@ -4,12 +4,7 @@
 # resumed.ckp must equal straight.ckp byte for byte (same device: docs/dem.md, determinism).
 # 3. Frames in each format of FORMATS (default: all four) exist and are non-empty; PREFIX is the
 #    scene's name (frames are <PREFIX>_<step>.<ext>, default "small").
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "failed (${status}): ${ARGN}\n${out}${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
 
 if(NOT DEFINED FORMATS)
   set(FORMATS vtk lammps xyz csv)

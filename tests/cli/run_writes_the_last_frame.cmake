@@ -1,14 +1,7 @@
 # Script mode: frames are written at step 0, at every multiple of --every and at the last step,
 # so a run shorter than the interval still leaves its first and last state; the run says so
 # before it starts and the summary lists what was written.
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "failed (${status}): ${ARGN}\n${out}${err}")
-  endif()
-  set(out "${out}" PARENT_SCOPE)
-  set(err "${err}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
 
 # The frames in `folder`, by file name.
 function(expect_frames folder)
