@@ -3,4 +3,5 @@
 # sits on top.
 add_subdirectory(runtime)
 add_subdirectory(simulators)
+add_subdirectory(steering)
 add_subdirectory(cli)

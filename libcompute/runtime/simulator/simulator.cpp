@@ -227,6 +227,23 @@ void Simulator::shutdown() noexcept {
     }
 }
 
+void Simulator::objects_changed(ObjectGroup& group) {
+    require_command_context("objects_changed");
+    on_objects_changed(group);
+}
+
+void Simulator::parameter_changed(const std::string& name) {
+    require_command_context("parameter_changed");
+    on_parameter_changed(name);
+}
+
+void Simulator::require_command_context(const char* function) const {
+    if (looping_.load(std::memory_order_acquire) && !in_simulator_thread()) {
+        throw Error("Simulator '" + name_ + "': " + function +
+                    " only from a command or while no thread runs");
+    }
+}
+
 void Simulator::on_objects_changed(ObjectGroup&) {}
 
 void Simulator::on_parameter_changed(const std::string&) {}

@@ -129,6 +129,13 @@ class Simulator {
     // Called in the simulator thread for each rejected command (after it was recorded).
     void set_command_error_handler(std::function<void(const CommandError&)> handler);
 
+    // ---- for Custom commands that change the data's structure (steering operations) ----
+    // Tell the simulator what the command changed, as the built-in commands do: objects added to
+    // or removed from `group` of the active data set, a parameter set. From inside a command (the
+    // simulator thread) or while no thread runs; else Error.
+    void objects_changed(ObjectGroup& group);
+    void parameter_changed(const std::string& name);
+
     // ---- running in its own thread ----
     // Starts the simulator thread (paused). Error if a thread exists already: after a Stop
     // command or a failure, call stop() before starting again.
@@ -197,6 +204,7 @@ class Simulator {
     void publish_paused(bool paused);
     bool in_simulator_thread() const;
     void require_other_thread(const char* function) const;
+    void require_command_context(const char* function) const;
     template <class Predicate>
     void wait_state(std::chrono::nanoseconds timeout, Predicate predicate);
 
