@@ -19,11 +19,12 @@ set(sim ${PROJECT_SOURCE_DIR}/libcompute/simulators)
 set(runtime ${PROJECT_SOURCE_DIR}/libcompute/runtime)
 file(GLOB scene_sources CONFIGURE_DEPENDS ${sim}/scene/*.cpp)
 file(GLOB data_sources CONFIGURE_DEPENDS ${runtime}/data/*.cpp)
+file(GLOB steering_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/libcompute/steering/*.cpp)
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
                -fno-omit-frame-pointer)
 
 add_library(viper_fuzz_readers STATIC
-  ${scene_sources} ${data_sources}
+  ${scene_sources} ${data_sources} ${steering_sources}
   ${sim}/dem/dem_scene.cpp ${sim}/dem/dem_data.cpp ${sim}/dem/dem_analytic.cpp
   ${sim}/dem/from_file_generator.cpp
   ${sim}/sph/sph_scene.cpp ${sim}/sph/sph_scenes.cpp ${sim}/sph/sph_data.cpp
@@ -125,3 +126,7 @@ viper_add_fuzzer(pvd pvd_fuzzer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/corpus/pvd
 # first byte of an input picks the format (particle_file_fuzzer.cpp).
 viper_add_fuzzer(particle_files particle_file_fuzzer.cpp
                  ${CMAKE_CURRENT_SOURCE_DIR}/corpus/particle_files SECONDS 30)
+
+# The steering phrase parser and the command log of --replay: the first byte picks which
+# (steering_fuzzer.cpp).
+viper_add_fuzzer(steering steering_fuzzer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/corpus/steering SECONDS 30)

@@ -4,7 +4,7 @@
 # sources are compiled into the executable, not into a library the linker could drop them from.
 find_package(CLI11 REQUIRED)
 add_executable(viper main.cpp subcommands.cpp option_checks.cpp simulation.cpp summaries.cpp
-                     info_command.cpp run_command.cpp)
-target_link_libraries(viper PRIVATE viper::simulators CLI11::CLI11)
+                     info_command.cpp run_command.cpp batch_steering.cpp)
+target_link_libraries(viper PRIVATE viper::simulators viper::steering CLI11::CLI11)
 viper_set_warnings(viper)
 install(TARGETS viper EXPORT viper-simulators-targets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "libcompute/cli/batch_steering.hpp"
 #include "libcompute/cli/option_checks.hpp"
 #include "libcompute/cli/simulation.hpp"
 #include "libcompute/cli/subcommands.hpp"
@@ -30,7 +31,7 @@ namespace viper::cli {
 
 namespace {
 
-struct RunOptions : SimulationChoices {
+struct RunOptions : SimulationChoices, SteeringChoices {
     std::string scene;  // empty: the embedded default scene
     std::optional<std::uint64_t> steps;
     std::string device;
@@ -235,9 +236,12 @@ std::string describe_written(const RunOutputs& outputs, const FramesWritten& fra
 // continues a restart), of every multiple of `every` and of the last step, so the final state
 // is always written. On a failure it keeps what was computed: the state goes to
 // "<checkpoint>.failed" (never over the last good checkpoint) before the error propagates.
+// With `steering`, the loop stops where it asks and applies its commands there; an `exit`
+// ends the run early (its state is written as the last).
 // Returns the seconds the steps took and what was written.
 RunReport run_with_outputs(ParticleSimulator& simulator, std::uint64_t steps,
-                           const RunOutputs& outputs, std::size_t particles, bool quiet) {
+                           const RunOutputs& outputs, std::size_t particles, bool quiet,
+                           BatchSteering* steering) {
     auto& set = simulator.data_sets().active();
     std::string checkpoint_path = outputs.checkpoint_path;
     FramesWritten frames_written;
@@ -256,7 +260,7 @@ RunReport run_with_outputs(ParticleSimulator& simulator, std::uint64_t steps,
     const bool frames = writes_frames(outputs);
     const bool checkpoints = !checkpoint_path.empty() && outputs.checkpoint_every > 0;
     const auto first = simulator.steps();
-    const auto last = first + steps;
+    auto last = first + steps;
     Progress progress(first, last, particles, quiet);
     if (frames && first == 0)
         write_frame();
@@ -269,6 +273,13 @@ RunReport run_with_outputs(ParticleSimulator& simulator, std::uint64_t steps,
             if (checkpoints)
                 next = std::min(next, (simulator.steps() / outputs.checkpoint_every + 1) *
                                           outputs.checkpoint_every);
+            if (steering) {
+                next = steering->next_stop(simulator.steps(), next);
+                if (!steering->at_step(simulator.steps())) {
+                    last = simulator.steps();  // exit: this is the run's last step
+                    break;
+                }
+            }
             simulator.run_iterations(next - simulator.steps());
             progress.update(simulator.steps());
             if (frames && simulator.steps() % outputs.every == 0)
@@ -276,6 +287,8 @@ RunReport run_with_outputs(ParticleSimulator& simulator, std::uint64_t steps,
             if (checkpoints && simulator.steps() % outputs.checkpoint_every == 0)
                 write_checkpoint();
         }
+        if (steering && simulator.steps() == last)
+            steering->at_step(last);  // what is due at the last step applies before it is written
         if (frames && (frames_written.count == 0 || frames_written.last_step != last))
             write_frame();
     } catch (...) {  // whatever failed, the state computed so far is kept
@@ -296,7 +309,7 @@ RunReport run_with_outputs(ParticleSimulator& simulator, std::uint64_t steps,
     if (!checkpoint_path.empty())
         write_checkpoint();
     simulator.copy_to_host();
-    return {progress.seconds(), steps, describe_written(outputs, frames_written, last)};
+    return {progress.seconds(), last - first, describe_written(outputs, frames_written, last)};
 }
 
 // Removes what runs killed mid-write left beside the checkpoint (the frame writer cleared its
@@ -360,9 +373,18 @@ void run(const RunOptions& options) {
     std::cerr << "device: " << context.device().name << " (" << context.device().platform_name
               << ")\n";
     const std::string particles = plan.particles;
+    const std::string scene_hash = plan.scene_hash;
     auto simulator = start_simulation(context, std::move(plan));
+    std::unique_ptr<BatchSteering> steering;
+    if (options.steer || !options.record.empty() || !options.replay.empty()) {
+        const std::string default_record =
+            outputs.writer ? (outputs.writer->directory() / "commands.jsonl").string() : "";
+        steering = std::make_unique<BatchSteering>(*simulator, options, scene_hash, default_record);
+        std::cerr << steering->describe() << "\n";
+    }
     const std::size_t count = simulator->data_sets().active().group(particles).size();
-    const RunReport report = run_with_outputs(*simulator, steps, outputs, count, options.quiet);
+    const RunReport report =
+        run_with_outputs(*simulator, steps, outputs, count, options.quiet, steering.get());
     print_summary(*simulator, report);
     // A run whose checks found a limit exceeded kept its outputs but must not pass for a good one.
     if (const std::string failed = simulator->failed_checks(); !failed.empty())
@@ -399,6 +421,14 @@ void add_run_command(CLI::App& app) {
                    "With --restart: accept a checkpoint another scene wrote (its state then "
                    "runs under this scene's options)")
         ->needs(restart);
+    command->add_flag("--steer", options->steer,
+                      "Read steering phrases from stdin (docs/steering.md; 'help' lists them)");
+    command->add_option("--record", options->record,
+                        "Log every applied steering command to FILE (JSON lines)");
+    command
+        ->add_option("--replay", options->replay,
+                     "Apply the commands of a log at their steps: the steered run again")
+        ->check(CLI::ExistingFile);
     command->add_flag("-q,--quiet", options->quiet, "No progress output");
     command->callback([options] { run(*options); });
 }

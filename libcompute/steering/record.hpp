@@ -1,8 +1,9 @@
 // record.hpp — the log of applied steering commands, and reading it back for a replay.
 //
 // JSON lines: a header {"viper_command_log": 1, "scene_hash": "..."} and then one line per
-// applied command {"iteration": 1200, "command": {"select": {...}}}, iteration being the number
-// of completed iterations when the command was applied. `viper run scene.json --replay log`
+// applied command {"iteration": 1200, "command": {"select": {...}}}, iteration being the
+// simulator's step count when the command was applied (Simulator::steps(): a restart continues
+// it). `viper run scene.json --replay log`
 // applies each command at its iteration and so reproduces the steered run bit for bit.
 #pragma once
 

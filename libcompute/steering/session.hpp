@@ -50,7 +50,8 @@ class Session {
     // Lines for the user from applied commands (print, counts, rejections), oldest first.
     std::vector<std::string> take_replies();
     // Commands only the front end can carry out (Visualize, Pointer, GravityFollowsCamera,
-    // Gravity freeze/unfreeze, Help, Exit), oldest first.
+    // Gravity freeze/unfreeze, Help), and the lifecycle commands it hears of too (Start, Pause,
+    // Step, Exit: these also went to the simulator), oldest first.
     std::vector<Command> take_front_end_commands();
 
   private:

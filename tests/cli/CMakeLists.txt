@@ -287,3 +287,21 @@ if(NOT VIPER_SANITIZE)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/out-of-memory
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_out_of_memory.cmake)
 endif()
+
+# A steered run (phrases on stdin, recorded) and its --replay end bit-identically, on a DEM and
+# an SPH scene, with selection, attribute and material changes, add, remove and gravity.
+add_test(NAME cli.run_steered_dem_replays_bit_identically
+         COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper>
+                 -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/small_scene.json -DSTEPS=80
+                 -DPHRASES=${CMAKE_CURRENT_SOURCE_DIR}/data/steer_dem.txt -DEXPECTED=12
+                 "-DEXPECTED_REPLY=dt = " -DWORK=${CMAKE_CURRENT_BINARY_DIR}/steer-dem
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/steer_replay.cmake)
+add_test(NAME cli.run_steered_sph_replays_bit_identically
+         COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper>
+                 -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/small_sph_scene.json -DSTEPS=40
+                 -DPHRASES=${CMAKE_CURRENT_SOURCE_DIR}/data/steer_sph.txt -DEXPECTED=9
+                 "-DEXPECTED_REPLY=viscosity = " -DWORK=${CMAKE_CURRENT_BINARY_DIR}/steer-sph
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/steer_replay.cmake)
+set_tests_properties(cli.run_steered_dem_replays_bit_identically
+                     cli.run_steered_sph_replays_bit_identically PROPERTIES
+                     ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}")
