@@ -22,3 +22,7 @@ if(VIPER_BUILD_VIEWER)
                         benchmark::benchmark)
   viper_set_warnings(viewer_benchmark)
 endif()
+add_executable(steering_session_benchmark steering_session_benchmark.cpp)
+target_link_libraries(steering_session_benchmark PRIVATE viper::steering viper::simulators
+                      benchmark::benchmark)
+viper_set_warnings(steering_session_benchmark)
