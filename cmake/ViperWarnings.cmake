@@ -1,7 +1,11 @@
 # Warning and sanitizer flags applied to every viper target through viper_set_warnings().
 add_library(viper_build_flags INTERFACE)
 target_compile_options(viper_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-                       -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+                       -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual
+                       # GCC 12 also warns on designated initializers that leave members to
+                       # their defaults ({.type = "sphere", .count = 16}), the idiom the option
+                       # and command structs are made for; clang does not.
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
 if(VIPER_WERROR)
   target_compile_options(viper_build_flags INTERFACE -Werror)
 endif()
