@@ -274,11 +274,11 @@ RunReport run_with_outputs(ParticleSimulator& simulator, std::uint64_t steps,
                 next = std::min(next, (simulator.steps() / outputs.checkpoint_every + 1) *
                                           outputs.checkpoint_every);
             if (steering) {
-                next = steering->next_stop(simulator.steps(), next);
                 if (!steering->at_step(simulator.steps())) {
                     last = simulator.steps();  // exit: this is the run's last step
                     break;
                 }
+                next = steering->next_stop(simulator.steps(), next);
             }
             simulator.run_iterations(next - simulator.steps());
             progress.update(simulator.steps());
