@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <iostream>
@@ -39,9 +40,12 @@ class LineReader {
         stop_.store(true);
         thread_.join();
     }
-    // The complete lines read so far, and whether stdin has ended.
+    // The complete lines read so far, and whether stdin has ended. The first call waits for
+    // the reader's first look at stdin (at most a poll interval), so that the lines a script
+    // piped in are there at step 0.
     std::vector<std::string> take(bool& ended) {
-        const std::lock_guard lock(mutex_);
+        std::unique_lock lock(mutex_);
+        looked_.wait_for(lock, std::chrono::milliseconds(200), [&] { return first_look_done_; });
         ended = ended_;
         return std::exchange(lines_, {});
     }
@@ -52,14 +56,18 @@ class LineReader {
         char buffer[1024];
         while (!stop_.load()) {
             pollfd input{STDIN_FILENO, POLLIN, 0};
-            if (::poll(&input, 1, 50) <= 0)
+            if (::poll(&input, 1, 50) <= 0) {
+                mark_first_look();
                 continue;
+            }
             const ssize_t n = ::read(STDIN_FILENO, buffer, sizeof buffer);
             const std::lock_guard lock(mutex_);
             if (n <= 0) {
                 if (!partial.empty())
                     lines_.push_back(std::move(partial));
                 ended_ = true;
+                first_look_done_ = true;
+                looked_.notify_all();
                 return;
             }
             for (ssize_t i = 0; i < n; ++i) {
@@ -72,8 +80,16 @@ class LineReader {
         }
     }
 
+    void mark_first_look() {
+        const std::lock_guard lock(mutex_);
+        first_look_done_ = true;
+        looked_.notify_all();
+    }
+
     std::atomic<bool> stop_{false};
     std::mutex mutex_;
+    std::condition_variable looked_;
+    bool first_look_done_ = false;    // guarded by mutex_: a poll found nothing, or input ended
     std::vector<std::string> lines_;  // guarded by mutex_
     bool ended_ = false;              // guarded by mutex_
     std::thread thread_;
