@@ -12,7 +12,9 @@ foreach(installed include/viper/libcompute/runtime/opencl/context.hpp
                   include/viper/kernels/common/viper_shared.h
                   share/viper/kernels/common/self_check.cl share/viper/kernels/dem/dem.cl
                   lib/cmake/viper/viperConfig.cmake lib/cmake/viper/viper-compute-targets.cmake
-                  lib/cmake/viper/viper-simulators-targets.cmake)
+                  lib/cmake/viper/viper-simulators-targets.cmake
+                  lib/cmake/viper/viper-steering-targets.cmake
+                  include/viper/libcompute/steering/session.hpp)
   if(NOT EXISTS ${PREFIX}/${installed})
     message(FATAL_ERROR "install is missing ${installed}")
   endif()
