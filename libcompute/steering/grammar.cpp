@@ -1,0 +1,1644 @@
+// grammar.cpp — the one grammar of the command language (thesis §5.3, §6) and everything made
+// from it: parse(), jsgf(), help_text() and grammar_markdown().
+//
+// The grammar is data: kRules and kForms below are patterns in a small notation,
+//   word          a literal word            word:tag   a literal that marks the match with `tag`
+//   #word         typed only (not in JSGF: the word is not in the recogniser's dictionary)
+//   [ ... ]       optional                  ( a | b )  alternatives
+//   <rule>        a rule of kRules           <slot> / <slot:name>  words of the vocabulary or a
+//   number
+// Slots: number, count (a number that must be whole), vector (2 to 4 numbers with commas),
+// selectable / addable (object types), target (parameter, attribute or material attribute),
+// attribute (attribute or material attribute), dataset (a data set's name).
+// The parser matches a form's pattern against the words of the phrase with backtracking and
+// hands the tags and slot captures to the form's builder, which resolves names against the
+// Vocabulary and checks them against the data model's types. The JSGF text and the help are
+// the same patterns printed, so the recogniser hears exactly the phrases the parser reads.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "libcompute/steering/language.hpp"
+#include "libcompute/steering/language_detail.hpp"
+
+namespace viper::steering {
+namespace {
+
+using detail::join;
+using detail::Token;
+
+// ---------------------------------------------------------------------------------------------
+// The grammar
+// ---------------------------------------------------------------------------------------------
+
+struct Match;
+struct Context;
+using Builder = bool (*)(const Match&, Context&, Command&);
+
+struct RuleText {
+    std::string_view name;  // also the JSGF rule name: lowercase letters only
+    std::string_view pattern;
+    std::string_view meaning;  // for help and docs
+};
+
+// Parts shared by several forms.
+constexpr RuleText kRules[] = {
+    {"component", "dot (x:x | y:y | z:z | w:w)", "a vector's component"},
+    {"thing", "[the] [material:material] <target> [<component>]",
+     "a parameter, an attribute of the selected objects, or (after \"material\") a material "
+     "attribute of theirs"},
+    {"property", "[the] [material:material] <attribute> [<component>]",
+     "an attribute, or (after \"material\") a material attribute"},
+    {"comparison",
+     "[is] ((smaller:smaller | less:smaller | lower:smaller | larger:larger | greater:larger | "
+     "bigger:larger | higher:larger) than | equal:equal [to])",
+     "how the filter compares"},
+    {"filter", "(with | whose | where) <property> <comparison> <number>",
+     "vectors compare by magnitude unless a component is named"},
+    {"amount", "<number> [percent:percent]", "a modifier; p percent scales by (1 ± p/100)"},
+};
+
+struct FormText {
+    std::string_view id;  // also the JSGF rule name
+    std::string_view pattern;
+    std::string_view example;
+    std::string_view meaning;
+    Builder build;
+};
+
+// Builders (defined below the matcher).
+bool build_help(const Match&, Context&, Command&);
+bool build_start(const Match&, Context&, Command&);
+bool build_pause(const Match&, Context&, Command&);
+bool build_step(const Match&, Context&, Command&);
+bool build_reset(const Match&, Context&, Command&);
+bool build_exit(const Match&, Context&, Command&);
+bool build_switch_next(const Match&, Context&, Command&);
+bool build_switch_to(const Match&, Context&, Command&);
+bool build_select_none(const Match&, Context&, Command&);
+bool build_select_all(const Match&, Context&, Command&);
+bool build_select(const Match&, Context&, Command&);
+bool build_double(const Match&, Context&, Command&);
+bool build_halve(const Match&, Context&, Command&);
+bool build_set(const Match&, Context&, Command&);
+bool build_increase(const Match&, Context&, Command&);
+bool build_multiply(const Match&, Context&, Command&);
+bool build_divide(const Match&, Context&, Command&);
+bool build_add_to(const Match&, Context&, Command&);
+bool build_subtract(const Match&, Context&, Command&);
+bool build_add_objects(const Match&, Context&, Command&);
+bool build_remove(const Match&, Context&, Command&);
+bool build_print(const Match&, Context&, Command&);
+bool build_visualize_nothing(const Match&, Context&, Command&);
+bool build_visualize(const Match&, Context&, Command&);
+bool build_summarize(const Match&, Context&, Command&);
+bool build_gravity(const Match&, Context&, Command&);
+bool build_gravity_follows(const Match&, Context&, Command&);
+bool build_push(const Match&, Context&, Command&);
+bool build_move_boundary(const Match&, Context&, Command&);
+bool build_fine_tune(const Match&, Context&, Command&);
+bool build_camera(const Match&, Context&, Command&);
+bool build_stop(const Match&, Context&, Command&);
+
+// Every phrase form, tried in this order (the first whose builder succeeds wins).
+constexpr FormText kForms[] = {
+    {"help", "help [me] | what can i say", "help", "Help: list the commands", build_help},
+    {"start", "(start | run | go | resume | continue) [the simulation]", "start",
+     "Start the simulation", build_start},
+    {"pause", "(pause | halt) [the simulation] | stop the simulation", "pause",
+     "Pause the simulation", build_pause},
+    {"step", "step [once:once | <count> [times | steps]]", "step ten times",
+     "Step: advance n iterations (1 when no number is said)", build_step},
+    {"steps", "(do | run | make) <count> steps", "do five steps", "Step n iterations", build_step},
+    {"reset", "(reset | restart) [the simulation]", "reset",
+     "Reset the data set to its initial state", build_reset},
+    {"exit", "exit | quit", "exit", "Exit", build_exit},
+    {"switchnext",
+     "[switch [to]] [the] next (data set | dataset) | switch to (data set | dataset) next",
+     "switch to the next data set", "SwitchDataSet to the next one, wrapping around",
+     build_switch_next},
+    {"switchto", "switch to [the] [data set | dataset] <dataset>", "switch to data set pour",
+     "SwitchDataSet by name", build_switch_to},
+    {"selectnone", "select (none | nothing) | #deselect [all | everything] | clear [the] selection",
+     "select none", "SelectNone: clear the selection", build_select_none},
+    {"selectall", "select (all | everything)", "select all",
+     "Select every object of every selectable type", build_select_all},
+    {"select",
+     "select [all:all | every:all | <count> [random:random]] [of] [the] (<selectable> | "
+     "objects:objects | everything:objects) [<filter>]",
+     "select sixteen of the spheres with radius larger than zero point one",
+     "Select the first n (or n random, or all) matching objects; \"objects\" spreads the count "
+     "over every selectable type",
+     build_select},
+    {"double", "double <thing>", "double the time step", "Modify: v = 2 v", build_double},
+    {"halve", "halve <thing>", "halve the radius", "Modify: v = v / 2", build_halve},
+    {"set", "set <thing> [to | equal to] (<vector> | <amount>)", "set gravity to 0, -9.81, 0",
+     "Modify: v = m (a vector for vector values; p percent: v = v p/100)", build_set},
+    {"increase",
+     "(increase:up | raise:up | decrease:down | lower:down | reduce:down) <thing> (by <amount> | "
+     "to:to <number>)",
+     "increase the time step by 10 percent",
+     "Modify: v = v ± m, v = v (1 ± p/100), or v = m with \"to\"", build_increase},
+    {"multiply", "multiply <thing> by <amount>", "multiply velocity dot y by 2", "Modify: v = v m",
+     build_multiply},
+    {"divide", "divide <thing> by <amount>", "divide the material density by 2",
+     "Modify: v = v / m", build_divide},
+    {"addto", "add <amount> to <thing>", "add 2 to velocity dot y", "Modify: v = v + m",
+     build_add_to},
+    {"subtract", "subtract <amount> from <thing>", "subtract one from gravity dot y",
+     "Modify: v = v − m", build_subtract},
+    {"addobjects",
+     "add (a:one | an:one | <count>) [more | new] (<addable> | objects:objects) [with at most "
+     "<count:tries> tries]",
+     "add ten spheres",
+     "AddObjects at random positions in the domain (after the tries: the least intersecting "
+     "one); \"objects\" spreads them over the types that can be added",
+     build_add_objects},
+    {"remove", "(remove | delete) [the] (selected | selection) [objects]", "remove selected",
+     "RemoveSelected: delete the selected objects", build_remove},
+    {"print", "(print | what is) <thing>", "print the time step",
+     "Print a parameter, or an attribute's mean over the selection", build_print},
+    {"visualizenothing", "(visualize | #visualise | color by | colour by) (nothing | none)",
+     "visualize nothing", "Visualize nothing: the default colours", build_visualize_nothing},
+    {"visualize",
+     "(visualize | #visualise | color by | colour by) <property> [from <number:from>] [to "
+     "<number:to>]",
+     "visualize velocity from 0 to 2",
+     "Visualize an attribute by colour, over the data's range or the one given", build_visualize},
+    {"summarize", "(summarize | #summarise) [the] materials", "summarize materials",
+     "SummarizeMaterials: fuse identical, drop unused", build_summarize},
+    {"gravity",
+     "(enable:enable | disable:disable | freeze:freeze | #unfreeze:unfreeze | thaw:unfreeze | "
+     "release:unfreeze) [the] gravity | turn [the] gravity (on:enable | off:disable) | turn "
+     "(on:enable | off:disable) [the] gravity",
+     "freeze gravity", "Gravity: enable, disable, freeze in world space, unfreeze", build_gravity},
+    {"gravityfollows", "[the] gravity (follows | follow) [the] camera [on:on | off:off]",
+     "gravity follows camera off", "GravityFollowsCamera on or off", build_gravity_follows},
+    {"push", "push", "push", "Pointer mode: push objects along the hand's offset", build_push},
+    {"moveboundary", "move [the] boundary", "move boundary",
+     "Pointer mode: pull the boundary toward the hand", build_move_boundary},
+    {"finetune", "fine tune <thing>", "fine tune gravity",
+     "Pointer mode: the hand's motion adjusts a value", build_fine_tune},
+    {"camera",
+     "camera [mode] (two hands:two | one hand:one | shoulders:shoulders) | use (two hands:two | "
+     "one hand:one | [the] shoulders:shoulders) for [the] camera",
+     "camera two hands", "Pointer mode: one of the three camera modes", build_camera},
+    {"stop", "stop", "stop", "Pointer mode none: the pointer moves the camera only", build_stop},
+};
+
+// ---------------------------------------------------------------------------------------------
+// Patterns, compiled once
+// ---------------------------------------------------------------------------------------------
+
+enum class SlotKind : std::uint8_t {
+    Number,
+    Count,
+    Vector,
+    Selectable,
+    Addable,
+    Target,
+    Attribute,
+    DataSet
+};
+struct SlotInfo {
+    std::string_view name;
+    SlotKind kind;
+    std::string_view shown;  // in help
+};
+constexpr SlotInfo kSlots[] = {
+    {"number", SlotKind::Number, "<number>"},
+    {"count", SlotKind::Count, "<count>"},
+    {"vector", SlotKind::Vector, "<x, y[, z[, w]]>"},
+    {"selectable", SlotKind::Selectable, "<type>"},
+    {"addable", SlotKind::Addable, "<type>"},
+    {"target", SlotKind::Target, "<name>"},
+    {"attribute", SlotKind::Attribute, "<name>"},
+    {"dataset", SlotKind::DataSet, "<data set>"},
+};
+
+struct Node {
+    enum class Kind : std::uint8_t { Word, Seq, Alt, Opt, Rule, Slot } kind = Kind::Seq;
+    std::string text;  // Word: the word; Slot: the capture name
+    std::string tag;   // Word: its tag
+    bool typed_only = false;
+    std::size_t index = 0;  // Rule: into kRules; Slot: into kSlots
+    std::vector<Node> children;
+};
+
+Node make(Node::Kind kind) {
+    Node n;
+    n.kind = kind;
+    return n;
+}
+
+class PatternReader {
+  public:
+    explicit PatternReader(std::string_view text) {
+        std::string word;
+        const auto flush = [&] {
+            if (!word.empty())
+                tokens_.push_back(word);
+            word.clear();
+        };
+        for (std::size_t i = 0; i < text.size(); ++i) {
+            const char c = text[i];
+            if (c == ' ') {
+                flush();
+            } else if (c == '(' || c == ')' || c == '[' || c == ']' || c == '|') {
+                flush();
+                tokens_.emplace_back(1, c);
+            } else if (c == '<') {
+                flush();
+                const std::size_t end = text.find('>', i);
+                if (end == std::string_view::npos)
+                    throw std::logic_error("grammar: unclosed '<' in " + std::string(text));
+                tokens_.emplace_back(text.substr(i, end - i + 1));
+                i = end;
+            } else {
+                word += c;
+            }
+        }
+        flush();
+    }
+    Node read() {
+        Node node = alternatives();
+        if (pos_ != tokens_.size())
+            throw std::logic_error("grammar: unexpected '" + tokens_[pos_] + "'");
+        return node;
+    }
+
+  private:
+    Node alternatives() {
+        Node alt = make(Node::Kind::Alt);
+        alt.children.push_back(sequence());
+        while (pos_ < tokens_.size() && tokens_[pos_] == "|") {
+            ++pos_;
+            alt.children.push_back(sequence());
+        }
+        if (alt.children.size() == 1)
+            return std::move(alt.children.front());
+        return alt;
+    }
+    Node sequence() {
+        Node seq = make(Node::Kind::Seq);
+        while (pos_ < tokens_.size() && tokens_[pos_] != "|" && tokens_[pos_] != ")" &&
+               tokens_[pos_] != "]")
+            seq.children.push_back(item());
+        if (seq.children.empty())
+            throw std::logic_error("grammar: empty sequence");
+        return seq;
+    }
+    Node item() {
+        const std::string token = tokens_[pos_++];
+        if (token == "(" || token == "[") {
+            Node inner = alternatives();
+            const char close = token == "(" ? ')' : ']';
+            if (pos_ >= tokens_.size() || tokens_[pos_][0] != close)
+                throw std::logic_error("grammar: unclosed " + token);
+            ++pos_;
+            if (token == "(")
+                return inner;
+            Node opt = make(Node::Kind::Opt);
+            opt.children.push_back(std::move(inner));
+            return opt;
+        }
+        if (token.front() == '<') {
+            const std::string body = token.substr(1, token.size() - 2);
+            const std::size_t colon = body.find(':');
+            const std::string name = body.substr(0, colon);
+            for (std::size_t r = 0; r < std::size(kRules); ++r)
+                if (kRules[r].name == name)
+                    return Node{Node::Kind::Rule, name, "", false, r, {}};
+            for (std::size_t s = 0; s < std::size(kSlots); ++s)
+                if (kSlots[s].name == name)
+                    return Node{Node::Kind::Slot,
+                                colon == std::string::npos ? name : body.substr(colon + 1),
+                                "",
+                                false,
+                                s,
+                                {}};
+            throw std::logic_error("grammar: unknown rule " + token);
+        }
+        Node word = make(Node::Kind::Word);
+        std::string text = token;
+        if (text.front() == '#') {
+            word.typed_only = true;
+            text.erase(text.begin());
+        }
+        const std::size_t colon = text.find(':');
+        word.text = text.substr(0, colon);
+        if (colon != std::string::npos)
+            word.tag = text.substr(colon + 1);
+        return word;
+    }
+
+    std::vector<std::string> tokens_;
+    std::size_t pos_ = 0;
+};
+
+struct Grammar {
+    std::vector<Node> rules;  // as kRules
+    std::vector<Node> forms;  // as kForms
+};
+const Grammar& grammar() {
+    static const Grammar g = [] {
+        Grammar out;
+        for (const RuleText& r : kRules)
+            out.rules.push_back(PatternReader(r.pattern).read());
+        for (const FormText& f : kForms)
+            out.forms.push_back(PatternReader(f.pattern).read());
+        return out;
+    }();
+    return g;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The words of a vocabulary, as the parser matches them
+// ---------------------------------------------------------------------------------------------
+
+struct Named {
+    std::string key;
+    std::vector<std::string> forms;  // every form the parser accepts, as joined words
+    ElementType type = ElementType::Float;
+};
+std::vector<std::string> forms_of(const Word& word) {
+    std::vector<std::string> forms{join(detail::name_words(word.key))};
+    for (const std::string& s : word.spoken)
+        forms.push_back(join(detail::name_words(s)));
+    return forms;
+}
+struct TypeEntry {
+    std::string name;
+    std::string shown;  // "spheres", "sph particles"
+    std::vector<std::string> forms;
+    bool selectable = false;
+    bool can_add = false;
+    std::vector<Named> attributes;
+};
+struct Lexicon {
+    std::vector<TypeEntry> types;
+    std::vector<Named> parameters, materials, data_sets;
+    // The forms each name slot may match (several entries may share a form).
+    std::vector<std::string> slot_forms[std::size(kSlots)];
+
+    explicit Lexicon(const Vocabulary& words) {
+        for (const Vocabulary::Type& t : words.types) {
+            TypeEntry entry;
+            entry.name = t.name;
+            const std::string key = join(detail::name_words(t.name));
+            entry.shown = detail::plural(key);
+            entry.forms = {entry.shown, key};  // the plural first: "did you mean spheres?"
+            for (const std::string& f : detail::type_forms(t.name))
+                entry.forms.push_back(f);
+            entry.can_add = t.can_add;
+            for (const Word& w : t.attributes) {
+                entry.attributes.push_back({w.key, forms_of(w), w.type});
+                if (w.key == "selected")
+                    entry.selectable = true;
+            }
+            types.push_back(std::move(entry));
+        }
+        for (const Word& w : words.parameters)
+            parameters.push_back({w.key, forms_of(w), w.type});
+        for (const Word& w : words.material_attributes)
+            materials.push_back({w.key, forms_of(w), w.type});
+        for (const std::string& name : words.data_sets) {
+            const std::string form = join(detail::name_words(name));
+            if (!form.empty())
+                data_sets.push_back({name, {form}, ElementType::UInt});
+        }
+        const auto add = [&](SlotKind kind, const std::vector<std::string>& forms) {
+            auto& list = slot_forms[static_cast<std::size_t>(kind)];
+            list.insert(list.end(), forms.begin(), forms.end());
+        };
+        for (const TypeEntry& t : types) {
+            if (t.selectable)
+                add(SlotKind::Selectable, t.forms);
+            if (t.can_add)
+                add(SlotKind::Addable, t.forms);
+            for (const Named& a : t.attributes) {
+                add(SlotKind::Target, a.forms);
+                add(SlotKind::Attribute, a.forms);
+            }
+        }
+        for (const Named& p : parameters)
+            add(SlotKind::Target, p.forms);
+        for (const Named& m : materials) {
+            add(SlotKind::Target, m.forms);
+            add(SlotKind::Attribute, m.forms);
+        }
+        for (const Named& d : data_sets)
+            add(SlotKind::DataSet, d.forms);
+        for (auto& list : slot_forms) {
+            std::sort(list.begin(), list.end());
+            list.erase(std::unique(list.begin(), list.end()), list.end());
+        }
+    }
+};
+
+// How far a misspelt name may be from a known one to still be read as that name (and answered
+// with "did you mean"): none for the shortest names, then about one edit in four letters.
+std::size_t tolerance(std::size_t length) {
+    return length <= 3 ? 0 : length <= 5 ? 1 : length <= 9 ? 2 : 3;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Matching
+// ---------------------------------------------------------------------------------------------
+
+struct Capture {
+    std::string name;
+    std::size_t begin = 0, end = 0;
+    std::vector<double> numbers;
+};
+struct Match {
+    const std::vector<Token>* tokens = nullptr;
+    std::vector<std::string_view> tags;
+    std::vector<Capture> captures;
+
+    bool has(std::string_view tag) const {
+        return std::find(tags.begin(), tags.end(), tag) != tags.end();
+    }
+    const Capture* capture(std::string_view name) const {
+        for (const Capture& c : captures)
+            if (c.name == name)
+                return &c;
+        return nullptr;
+    }
+    std::string text(const Capture& c) const {
+        std::string out;
+        for (std::size_t i = c.begin; i < c.end; ++i) {
+            if (!out.empty() && (*tokens)[i].text != "comma")
+                out += ' ';
+            out += (*tokens)[i].text == "comma" ? "," : (*tokens)[i].text;
+        }
+        return out;
+    }
+};
+
+struct Context {
+    const Vocabulary& words;
+    const Lexicon& lexicon;
+    ParseOptions options;
+    std::string error;
+};
+
+// A non-owning callable reference for the matcher's continuations.
+class Continuation {
+  public:
+    template <class F>
+    Continuation(F& f)  // NOLINT: implicit by design
+        : object_(&f), call_([](void* o, std::size_t p) { return (*static_cast<F*>(o))(p); }) {}
+    bool operator()(std::size_t pos) const { return call_(object_, pos); }
+
+  private:
+    void* object_;
+    bool (*call_)(void*, std::size_t);
+};
+
+class Matcher {
+  public:
+    Matcher(const std::vector<Token>& tokens, const Lexicon& lexicon)
+        : tokens_(tokens), lexicon_(lexicon) {
+        match_.tokens = &tokens;
+    }
+
+    // Enumerates every way `node` matches from `pos`; stops when `next` returns true.
+    bool node(const Node& n, std::size_t pos, Continuation next) {
+        switch (n.kind) {
+            case Node::Kind::Word:
+                if (pos < tokens_.size() && !tokens_[pos].number && tokens_[pos].text == n.text) {
+                    if (!n.tag.empty())
+                        match_.tags.push_back(n.tag);
+                    const bool done = next(pos + 1);
+                    if (!n.tag.empty())
+                        match_.tags.pop_back();
+                    return done;
+                }
+                expect(pos, n.text);
+                return false;
+            case Node::Kind::Seq:
+                return sequence(n.children, 0, pos, next);
+            case Node::Kind::Alt:
+                for (const Node& child : n.children)
+                    if (node(child, pos, next))
+                        return true;
+                return false;
+            case Node::Kind::Opt:
+                return node(n.children.front(), pos, next) || next(pos);
+            case Node::Kind::Rule:
+                return node(grammar().rules[n.index], pos, next);
+            case Node::Kind::Slot:
+                return slot(n, pos, next);
+        }
+        return false;
+    }
+
+    Match& match() { return match_; }
+    std::size_t furthest() const { return furthest_; }
+    const std::vector<std::string>& expected() const { return expected_; }
+    void expect(std::size_t pos, const std::string& what) {
+        if (pos > furthest_) {
+            furthest_ = pos;
+            expected_.clear();
+        }
+        if (pos == furthest_ &&
+            std::find(expected_.begin(), expected_.end(), what) == expected_.end())
+            expected_.push_back(what);
+    }
+
+  private:
+    bool sequence(const std::vector<Node>& items, std::size_t i, std::size_t pos,
+                  Continuation next) {
+        if (i == items.size())
+            return next(pos);
+        auto rest = [&](std::size_t p) { return sequence(items, i + 1, p, next); };
+        return node(items[i], pos, rest);
+    }
+
+    bool with_capture(const Node& n, std::size_t begin, std::size_t end,
+                      std::vector<double> numbers, Continuation next) {
+        match_.captures.push_back({n.text, begin, end, std::move(numbers)});
+        const bool done = next(end);
+        match_.captures.pop_back();
+        return done;
+    }
+
+    // The numbers that start at `pos`, longest first: one token in digits, or number words.
+    std::vector<std::pair<std::size_t, double>> numbers_at(std::size_t pos) const {
+        std::vector<std::pair<std::size_t, double>> out;
+        if (pos >= tokens_.size())
+            return out;
+        if (tokens_[pos].number) {
+            out.emplace_back(pos + 1, *tokens_[pos].number);
+            return out;
+        }
+        std::size_t run = pos;
+        while (run < tokens_.size() && !tokens_[run].number &&
+               detail::is_number_word(tokens_[run].text))
+            ++run;
+        if (run == pos)
+            return out;
+        words_.clear();
+        for (const Token& t : tokens_)
+            words_.push_back(t.text);
+        for (std::size_t end = run; end > pos; --end)
+            if (const auto value = detail::number_from_words(words_, pos, end))
+                out.emplace_back(end, *value);
+        return out;
+    }
+
+    bool vector_from(const Node& n, std::size_t begin, std::size_t pos,
+                     std::vector<double>& numbers, Continuation next) {
+        for (const auto& [end, value] : numbers_at(pos)) {
+            numbers.push_back(value);
+            if (numbers.size() < 4 && end < tokens_.size() && tokens_[end].text == "comma" &&
+                vector_from(n, begin, end + 1, numbers, next))
+                return true;
+            if (numbers.size() >= 2 && with_capture(n, begin, end, numbers, next))
+                return true;
+            numbers.pop_back();
+        }
+        return false;
+    }
+
+    bool slot(const Node& n, std::size_t pos, Continuation next) {
+        const SlotInfo& info = kSlots[n.index];
+        switch (info.kind) {
+            case SlotKind::Number:
+            case SlotKind::Count: {
+                const auto found = numbers_at(pos);
+                if (found.empty())
+                    expect(pos, info.kind == SlotKind::Count ? "a count" : "a number");
+                for (const auto& [end, value] : found)
+                    if (with_capture(n, pos, end, {value}, next))
+                        return true;
+                return false;
+            }
+            case SlotKind::Vector: {
+                std::vector<double> numbers;
+                if (vector_from(n, pos, pos, numbers, next))
+                    return true;
+                expect(pos, "numbers with commas");
+                return false;
+            }
+            default:
+                return name_slot(n, info, pos, next);
+        }
+    }
+
+    // Spans that are a known name (longest first), then spans close to one (for "did you
+    // mean"); the builder resolves and checks them.
+    bool name_slot(const Node& n, const SlotInfo& info, std::size_t pos, Continuation next) {
+        const auto& forms = lexicon_.slot_forms[static_cast<std::size_t>(info.kind)];
+        constexpr std::size_t kLongest = 6;
+        std::vector<std::pair<std::size_t, bool>> spans;  // end, exact
+        std::string span;
+        for (std::size_t end = pos; end < tokens_.size() && end - pos < kLongest; ++end) {
+            if (tokens_[end].number || tokens_[end].text == "comma")
+                break;
+            if (!span.empty())
+                span += ' ';
+            span += tokens_[end].text;
+            const bool exact = std::binary_search(forms.begin(), forms.end(), span);
+            bool near = false;
+            if (!exact)
+                for (const std::string& f : forms)
+                    if (detail::edit_distance(span, f) <= tolerance(f.size())) {
+                        near = true;
+                        break;
+                    }
+            if (exact || near)
+                spans.emplace_back(end + 1, exact);
+        }
+        std::stable_sort(spans.begin(), spans.end(), [](const auto& a, const auto& b) {
+            return a.second != b.second ? a.second : a.second && a.first > b.first;
+        });
+        for (const auto& [end, exact] : spans)
+            if (with_capture(n, pos, end, {}, next))
+                return true;
+        if (spans.empty())
+            expect(pos, slot_description(info.kind));
+        return false;
+    }
+
+    std::string slot_description(SlotKind kind) const;
+
+    const std::vector<Token>& tokens_;
+    const Lexicon& lexicon_;
+    Match match_;
+    std::size_t furthest_ = 0;
+    std::vector<std::string> expected_;
+    mutable std::vector<std::string> words_;
+};
+
+// "a, b, c, d, e, ..." of at most five names.
+std::string list_of(const std::vector<std::string>& names, std::size_t most = 5) {
+    if (names.empty())
+        return "none";
+    std::vector<std::string> shown(
+        names.begin(), names.begin() + static_cast<std::ptrdiff_t>(std::min(most, names.size())));
+    if (names.size() > most)
+        shown.push_back("...");
+    return join(shown, ", ");
+}
+std::vector<std::string> unique_in_order(const std::vector<std::string>& names) {
+    std::vector<std::string> out;
+    for (const std::string& n : names)
+        if (std::find(out.begin(), out.end(), n) == out.end())
+            out.push_back(n);
+    return out;
+}
+std::string key_form(const std::string& key) {
+    return join(detail::name_words(key));
+}
+// "float3", "uint": the element type as the messages name it.
+std::string type_name(ElementType type) {
+    std::string out(to_string(type));
+    for (char& c : out)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
+std::string Matcher::slot_description(SlotKind kind) const {
+    std::vector<std::string> names;
+    switch (kind) {
+        case SlotKind::Selectable:
+        case SlotKind::Addable:
+            for (const TypeEntry& t : lexicon_.types)
+                if (kind == SlotKind::Selectable ? t.selectable : t.can_add)
+                    names.push_back(t.shown);
+            return "an object type (" + list_of(names) + ")";
+        case SlotKind::Target:
+            for (const Named& p : lexicon_.parameters)
+                names.push_back(key_form(p.key));
+            for (const TypeEntry& t : lexicon_.types)
+                for (const Named& a : t.attributes)
+                    names.push_back(key_form(a.key));
+            return "a parameter or attribute (" + list_of(unique_in_order(names)) + ")";
+        case SlotKind::Attribute:
+            for (const TypeEntry& t : lexicon_.types)
+                for (const Named& a : t.attributes)
+                    names.push_back(key_form(a.key));
+            for (const Named& m : lexicon_.materials)
+                names.push_back(key_form(m.key));
+            return "an attribute (" + list_of(unique_in_order(names)) + ")";
+        case SlotKind::DataSet:
+            for (const Named& d : lexicon_.data_sets)
+                names.push_back(d.key);
+            return "a data set (" + list_of(names) + ")";
+        default:
+            return "a number";
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Builders: resolve names, check types
+// ---------------------------------------------------------------------------------------------
+
+// The names sorted by closeness to `word`; with "did you mean" when the closest is near.
+std::string unknown(const std::string& what, const std::string& word,
+                    const std::vector<std::pair<std::string, std::string>>& candidates,
+                    const std::string& owner = "") {
+    // candidates: (form, shown name); sorted by the distance of their closest form.
+    std::vector<std::pair<std::size_t, std::string>> ranked;  // distance, shown
+    std::string best_form;
+    std::size_t best = std::numeric_limits<std::size_t>::max();
+    for (const auto& [form, shown] : candidates) {
+        const std::size_t d = detail::edit_distance(word, form);
+        if (d < best) {
+            best = d;
+            best_form = form;
+        }
+        auto it = std::find_if(ranked.begin(), ranked.end(),
+                               [&](const auto& r) { return r.second == shown; });
+        if (it == ranked.end())
+            ranked.emplace_back(d, shown);
+        else
+            it->first = std::min(it->first, d);
+    }
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::string> names;
+    for (const auto& r : ranked)
+        names.push_back(r.second);
+    std::string out = "no " + what + " '" + word + "'" + (owner.empty() ? "" : " on " + owner);
+    if (!best_form.empty() && best <= tolerance(best_form.size()))
+        out += "; did you mean " + best_form + "?";
+    return out + " (" + list_of(names) + ")";
+}
+
+void add_candidates(std::vector<std::pair<std::string, std::string>>& out,
+                    const std::vector<Named>& names) {
+    for (const Named& n : names)
+        for (const std::string& f : n.forms)
+            out.emplace_back(f, key_form(n.key));
+}
+const Named* find(const std::vector<Named>& names, const std::string& form) {
+    for (const Named& n : names)
+        if (std::find(n.forms.begin(), n.forms.end(), form) != n.forms.end())
+            return &n;
+    return nullptr;
+}
+
+// A resolved <thing> or <property>.
+struct Resolved {
+    Target target = Target::Parameter;
+    std::string key;   // the base key
+    std::string name;  // with the view: "gravity.y"
+    std::string shown;
+    ElementType type = ElementType::Float;  // of the view when a component is named
+    int component = -1;
+};
+
+int component_of(const Match& m) {
+    static constexpr std::string_view kLetters[] = {"x", "y", "z", "w"};
+    for (int i = 0; i < 4; ++i)
+        if (m.has(kLetters[i]))
+            return i;
+    return -1;
+}
+
+bool apply_component(const Match& m, Context& ctx, Resolved& r,
+                     const std::vector<std::string>& vector_names) {
+    r.component = component_of(m);
+    r.name = r.key;
+    if (r.component < 0)
+        return true;
+    const char letter = "xyzw"[r.component];
+    if (!is_vector(r.type)) {
+        ctx.error = "'dot " + std::string(1, letter) + "' on " + r.shown + ", a " +
+                    type_name(r.type) + "; only vectors have components (" + list_of(vector_names) +
+                    ")";
+        return false;
+    }
+    const std::size_t count = component_count(r.type);
+    if (static_cast<std::size_t>(r.component) >= count) {
+        std::string letters;
+        for (std::size_t i = 0; i < count; ++i)
+            letters += (i == 0 ? "" : i + 1 == count ? " and " : ", ") + std::string(1, "xyzw"[i]);
+        ctx.error = "'dot " + std::string(1, letter) + "' on " + r.shown + ", a " +
+                    type_name(r.type) + "; its components are " + letters;
+        return false;
+    }
+    r.name = r.key + "." + letter;
+    r.type = component_type(r.type);
+    return true;
+}
+
+std::vector<std::string> vector_names(const std::vector<const std::vector<Named>*>& lists) {
+    std::vector<std::string> out;
+    for (const auto* list : lists)
+        for (const Named& n : *list)
+            if (is_vector(n.type))
+                out.push_back(key_form(n.key));
+    return unique_in_order(out);
+}
+
+// <thing>: parameter, then attribute of a present type, then material attribute; "material"
+// forces the material attribute (§6.5).
+bool resolve_thing(const Match& m, Context& ctx, Resolved& r) {
+    const Capture& c = *m.capture("target");
+    const std::string word = m.text(c);
+    const Lexicon& lex = ctx.lexicon;
+    std::vector<const std::vector<Named>*> searched;
+    const Named* found = nullptr;
+    if (m.has("material")) {
+        found = find(lex.materials, word);
+        if (!found) {
+            std::vector<std::pair<std::string, std::string>> candidates;
+            add_candidates(candidates, lex.materials);
+            ctx.error = unknown("material attribute", word, candidates);
+            return false;
+        }
+        r.target = Target::MaterialAttribute;
+        searched = {&lex.materials};
+    } else {
+        if ((found = find(lex.parameters, word))) {
+            r.target = Target::Parameter;
+            searched = {&lex.parameters};
+        }
+        for (const TypeEntry& t : lex.types) {
+            if (found)
+                break;
+            if ((found = find(t.attributes, word))) {
+                r.target = Target::Attribute;
+                for (const TypeEntry& u : lex.types)
+                    searched.push_back(&u.attributes);
+            }
+        }
+        if (!found && (found = find(lex.materials, word))) {
+            r.target = Target::MaterialAttribute;
+            searched = {&lex.materials};
+        }
+        if (!found) {
+            std::vector<std::pair<std::string, std::string>> candidates;
+            add_candidates(candidates, lex.parameters);
+            for (const TypeEntry& t : lex.types)
+                add_candidates(candidates, t.attributes);
+            add_candidates(candidates, lex.materials);
+            ctx.error = unknown("parameter, attribute or material attribute", word, candidates);
+            return false;
+        }
+    }
+    r.key = found->key;
+    r.shown = key_form(found->key);
+    r.type = found->type;
+    return apply_component(m, ctx, r, vector_names(searched));
+}
+
+// <property> of objects of `type` (empty: of any present type; `selectable_only` for filters).
+bool resolve_property(const Match& m, Context& ctx, const std::string& type, bool selectable_only,
+                      Resolved& r) {
+    const Capture& c = *m.capture("attribute");
+    const std::string word = m.text(c);
+    const Lexicon& lex = ctx.lexicon;
+    const Named* found = nullptr;
+    std::vector<const std::vector<Named>*> searched;
+    std::string owner = "objects";
+    if (m.has("material")) {
+        found = find(lex.materials, word);
+        if (!found) {
+            std::vector<std::pair<std::string, std::string>> candidates;
+            add_candidates(candidates, lex.materials);
+            ctx.error = unknown("material attribute", word, candidates);
+            return false;
+        }
+        r.target = Target::MaterialAttribute;
+        searched = {&lex.materials};
+    } else {
+        for (const TypeEntry& t : lex.types) {
+            if ((!type.empty() && t.name != type) || (selectable_only && !t.selectable))
+                continue;
+            if (!type.empty())
+                owner = t.shown;
+            searched.push_back(&t.attributes);
+            if (!found && (found = find(t.attributes, word)))
+                r.target = Target::Attribute;
+        }
+        if (!found && (found = find(lex.materials, word))) {
+            r.target = Target::MaterialAttribute;
+            searched = {&lex.materials};
+        }
+        if (!found) {
+            std::vector<std::pair<std::string, std::string>> candidates;
+            for (const auto* list : searched)
+                add_candidates(candidates, *list);
+            ctx.error = unknown("attribute", word, candidates, owner);
+            return false;
+        }
+    }
+    r.key = found->key;
+    r.shown = key_form(found->key);
+    r.type = found->type;
+    return apply_component(m, ctx, r, vector_names(searched));
+}
+
+// An object type (or "objects": empty) that can be selected / added.
+bool resolve_type(const Match& m, Context& ctx, bool for_add, std::string& type) {
+    const Lexicon& lex = ctx.lexicon;
+    const auto able = [&](const TypeEntry& t) { return for_add ? t.can_add : t.selectable; };
+    std::vector<std::string> able_names;
+    for (const TypeEntry& t : lex.types)
+        if (able(t))
+            able_names.push_back(t.shown);
+    if (m.has("objects")) {
+        if (able_names.empty()) {
+            ctx.error = for_add ? "no object type of this data set can be added"
+                                : "no object type of this data set can be selected";
+            return false;
+        }
+        type.clear();
+        return true;
+    }
+    const std::string word = m.text(*m.capture(for_add ? "addable" : "selectable"));
+    for (const TypeEntry& t : lex.types) {
+        if (std::find(t.forms.begin(), t.forms.end(), word) == t.forms.end())
+            continue;
+        if (!able(t)) {
+            ctx.error = t.shown +
+                        (for_add ? " cannot be added; add " : " cannot be selected; select ") +
+                        (able_names.empty() ? "nothing here" : list_of(able_names) + " or objects");
+            return false;
+        }
+        type = t.name;
+        return true;
+    }
+    std::vector<std::pair<std::string, std::string>> candidates;
+    for (const TypeEntry& t : lex.types)
+        if (able(t))
+            for (const std::string& f : t.forms)
+                candidates.emplace_back(f, t.shown);
+    ctx.error = unknown("object type", word, candidates);
+    return false;
+}
+
+constexpr double kMaxCount = 1e9;
+constexpr double kMaxAdd = 1e6;
+constexpr double kMaxTries = 1e4;
+
+bool whole(const Match& m, Context& ctx, const Capture& c, const char* what, double low,
+           double high, std::uint64_t& out) {
+    const double v = c.numbers.front();
+    if (v != std::floor(v) || v < low || v > high) {
+        ctx.error = "'" + m.text(c) + "' does not fit " + what + "; give a whole number from " +
+                    detail::digits(low) + " to " + detail::digits(high);
+        return false;
+    }
+    out = static_cast<std::uint64_t>(v);
+    return true;
+}
+
+bool build_help(const Match&, Context&, Command& out) {
+    out = Help{};
+    return true;
+}
+bool build_start(const Match&, Context&, Command& out) {
+    out = Start{};
+    return true;
+}
+bool build_pause(const Match&, Context&, Command& out) {
+    out = Pause{};
+    return true;
+}
+bool build_step(const Match& m, Context& ctx, Command& out) {
+    Step step;
+    if (const Capture* c = m.capture("count"))
+        if (!whole(m, ctx, *c, "a step count", 1, kMaxCount, step.count))
+            return false;
+    out = step;
+    return true;
+}
+bool build_reset(const Match&, Context&, Command& out) {
+    out = Reset{};
+    return true;
+}
+bool build_exit(const Match&, Context&, Command& out) {
+    out = Exit{};
+    return true;
+}
+bool build_switch_next(const Match&, Context&, Command& out) {
+    out = SwitchDataSet{};
+    return true;
+}
+bool build_switch_to(const Match& m, Context& ctx, Command& out) {
+    const std::string word = m.text(*m.capture("dataset"));
+    if (const Named* d = find(ctx.lexicon.data_sets, word)) {
+        out = SwitchDataSet{d->key};
+        return true;
+    }
+    std::vector<std::pair<std::string, std::string>> candidates;
+    for (const Named& d : ctx.lexicon.data_sets)
+        candidates.emplace_back(d.forms.front(), d.key);
+    ctx.error = unknown("data set", word, candidates);
+    return false;
+}
+bool build_select_none(const Match&, Context&, Command& out) {
+    out = SelectNone{};
+    return true;
+}
+bool build_select_all(const Match& m, Context& ctx, Command& out) {
+    std::string type;
+    Match objects = m;
+    objects.tags.push_back("objects");
+    if (!resolve_type(objects, ctx, false, type))
+        return false;
+    out = Select{};
+    return true;
+}
+bool build_select(const Match& m, Context& ctx, Command& out) {
+    Select select;
+    if (!resolve_type(m, ctx, false, select.type))
+        return false;
+    if (const Capture* c = m.capture("count")) {
+        std::uint64_t count = 0;
+        if (!whole(m, ctx, *c, "a selection count", 0, kMaxCount, count))
+            return false;
+        select.count = count;
+    }
+    if (m.has("random")) {
+        select.random = true;
+        select.seed = ctx.options.seed;
+    }
+    if (m.capture("attribute")) {
+        Resolved r;
+        if (!resolve_property(m, ctx, select.type, true, r))
+            return false;
+        Filter filter;
+        filter.target = r.target;
+        filter.name = r.key;
+        filter.component = r.component;
+        filter.comparison = m.has("smaller") ? Comparison::Smaller
+                            : m.has("equal") ? Comparison::Equal
+                                             : Comparison::Larger;
+        filter.value = m.capture("number")->numbers.front();
+        select.filter = filter;
+    }
+    out = select;
+    return true;
+}
+
+// v = v (op) m on <thing>, with the checks of the data model's types (§6.5).
+bool modify(const Match& m, Context& ctx, Op op, std::vector<double> modifier, Command& out,
+            const Capture* value = nullptr) {
+    Resolved r;
+    if (!resolve_thing(m, ctx, r))
+        return false;
+    if (r.target == Target::Attribute && r.key == "selected") {
+        ctx.error = "'selected' changes with select and select none only";
+        return false;
+    }
+    const std::string text = value ? m.text(*value) : detail::digits(modifier.front());
+    const std::string fits =
+        "'" + text + "' does not fit " + r.shown + ", a " + type_name(r.type) + "; ";
+    const std::size_t components = component_count(r.type);
+    if (modifier.size() > 1 && modifier.size() != components) {
+        ctx.error = fits + (components == 1 ? "give one number"
+                                            : "give " + std::to_string(components) +
+                                                  " numbers separated by commas");
+        return false;
+    }
+    if (op == Op::Div && modifier.front() == 0) {
+        ctx.error = "'" + text + "' cannot divide " + r.shown + "; give a number other than 0";
+        return false;
+    }
+    const ElementType scalar = component_type(r.type);
+    if (scalar == ElementType::Float) {
+        for (const double v : modifier)
+            if (std::fabs(v) > std::numeric_limits<float>::max()) {
+                ctx.error = fits + "give a number of magnitude below 3.4e38";
+                return false;
+            }
+    } else if (op == Op::Assign || op == Op::Add || op == Op::Sub) {
+        const bool is_uint = scalar == ElementType::UInt;
+        const double low = is_uint ? (op == Op::Assign ? 0.0 : -4294967295.0) : -2147483648.0;
+        const double high = is_uint ? 4294967295.0 : 2147483647.0;
+        for (const double v : modifier)
+            if (v != std::floor(v) || v < low || v > high) {
+                ctx.error = fits + "give a whole number from " + detail::digits(low) + " to " +
+                            detail::digits(high);
+                return false;
+            }
+    }
+    out = Modify{r.target, r.name, op, std::move(modifier)};
+    return true;
+}
+
+double amount(const Match& m) {
+    return m.capture("number")->numbers.front();
+}
+bool percent(const Match& m) {
+    return m.has("percent");
+}
+
+bool build_double(const Match& m, Context& ctx, Command& out) {
+    return modify(m, ctx, Op::Mul, {2}, out);
+}
+bool build_halve(const Match& m, Context& ctx, Command& out) {
+    return modify(m, ctx, Op::Div, {2}, out);
+}
+bool build_set(const Match& m, Context& ctx, Command& out) {
+    if (const Capture* v = m.capture("vector"))
+        return modify(m, ctx, Op::Assign, v->numbers, out, v);
+    const Capture* c = m.capture("number");
+    if (percent(m))
+        return modify(m, ctx, Op::Mul, {amount(m) / 100}, out, c);
+    return modify(m, ctx, Op::Assign, {amount(m)}, out, c);
+}
+bool build_increase(const Match& m, Context& ctx, Command& out) {
+    const Capture* c = m.capture("number");
+    if (m.has("to"))
+        return modify(m, ctx, Op::Assign, {amount(m)}, out, c);
+    const bool up = m.has("up");
+    if (percent(m))
+        return modify(m, ctx, Op::Mul, {1 + (up ? 1 : -1) * amount(m) / 100}, out, c);
+    return modify(m, ctx, up ? Op::Add : Op::Sub, {amount(m)}, out, c);
+}
+bool build_multiply(const Match& m, Context& ctx, Command& out) {
+    return modify(m, ctx, Op::Mul, {percent(m) ? amount(m) / 100 : amount(m)}, out,
+                  m.capture("number"));
+}
+bool build_divide(const Match& m, Context& ctx, Command& out) {
+    return modify(m, ctx, Op::Div, {percent(m) ? amount(m) / 100 : amount(m)}, out,
+                  m.capture("number"));
+}
+bool build_add_to(const Match& m, Context& ctx, Command& out) {
+    if (percent(m))
+        return modify(m, ctx, Op::Mul, {1 + amount(m) / 100}, out, m.capture("number"));
+    return modify(m, ctx, Op::Add, {amount(m)}, out, m.capture("number"));
+}
+bool build_subtract(const Match& m, Context& ctx, Command& out) {
+    if (percent(m))
+        return modify(m, ctx, Op::Mul, {1 - amount(m) / 100}, out, m.capture("number"));
+    return modify(m, ctx, Op::Sub, {amount(m)}, out, m.capture("number"));
+}
+bool build_add_objects(const Match& m, Context& ctx, Command& out) {
+    AddObjects add;
+    if (!resolve_type(m, ctx, true, add.type))
+        return false;
+    if (const Capture* c = m.capture("count"))
+        if (!whole(m, ctx, *c, "the number of objects to add", 1, kMaxAdd, add.count))
+            return false;
+    if (const Capture* c = m.capture("tries")) {
+        std::uint64_t tries = 0;
+        if (!whole(m, ctx, *c, "the number of tries", 1, kMaxTries, tries))
+            return false;
+        add.max_tries = static_cast<std::uint32_t>(tries);
+    }
+    add.seed = ctx.options.seed;
+    out = add;
+    return true;
+}
+bool build_remove(const Match&, Context&, Command& out) {
+    out = RemoveSelected{};
+    return true;
+}
+bool build_print(const Match& m, Context& ctx, Command& out) {
+    Resolved r;
+    if (!resolve_thing(m, ctx, r))
+        return false;
+    out = Print{r.target, r.name};
+    return true;
+}
+bool build_visualize_nothing(const Match&, Context&, Command& out) {
+    out = Visualize{};
+    return true;
+}
+bool build_visualize(const Match& m, Context& ctx, Command& out) {
+    Resolved r;
+    if (!resolve_property(m, ctx, "", false, r))
+        return false;
+    Visualize v{r.target, r.name, std::nullopt, std::nullopt};
+    const Capture* from = m.capture("from");
+    const Capture* to = m.capture("to");
+    if (from)
+        v.from = from->numbers.front();
+    if (to)
+        v.to = to->numbers.front();
+    if (from && to && !(*v.from < *v.to)) {
+        ctx.error = "'from " + m.text(*from) + " to " + m.text(*to) +
+                    "' is no range; the first number must be below the second";
+        return false;
+    }
+    out = v;
+    return true;
+}
+bool build_summarize(const Match&, Context&, Command& out) {
+    out = SummarizeMaterials{};
+    return true;
+}
+bool build_gravity(const Match& m, Context&, Command& out) {
+    out = Gravity{m.has("disable")    ? GravityChange::Disable
+                  : m.has("freeze")   ? GravityChange::Freeze
+                  : m.has("unfreeze") ? GravityChange::Unfreeze
+                                      : GravityChange::Enable};
+    return true;
+}
+bool build_gravity_follows(const Match& m, Context&, Command& out) {
+    out = GravityFollowsCamera{!m.has("off")};
+    return true;
+}
+bool build_push(const Match&, Context&, Command& out) {
+    out = Pointer{PointerMode::Push, Target::Parameter, ""};
+    return true;
+}
+bool build_move_boundary(const Match&, Context&, Command& out) {
+    out = Pointer{PointerMode::MoveBoundary, Target::Parameter, ""};
+    return true;
+}
+bool build_fine_tune(const Match& m, Context& ctx, Command& out) {
+    Resolved r;
+    if (!resolve_thing(m, ctx, r))
+        return false;
+    if (r.target == Target::Attribute && r.key == "selected") {
+        ctx.error = "'selected' changes with select and select none only";
+        return false;
+    }
+    if (component_type(r.type) != ElementType::Float) {
+        ctx.error = "'" + r.shown + "' is a " + type_name(r.type) +
+                    "; fine tune needs a float value or vector";
+        return false;
+    }
+    out = Pointer{PointerMode::FineTune, r.target, r.name};
+    return true;
+}
+bool build_camera(const Match& m, Context&, Command& out) {
+    out = Pointer{m.has("two")   ? PointerMode::CameraTwoHands
+                  : m.has("one") ? PointerMode::CameraOneHand
+                                 : PointerMode::CameraShoulders,
+                  Target::Parameter, ""};
+    return true;
+}
+bool build_stop(const Match&, Context&, Command& out) {
+    out = Pointer{};
+    return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Printing the grammar: JSGF and help
+// ---------------------------------------------------------------------------------------------
+
+// The pattern as help shows it (tags and '#' dropped, slots by what they stand for).
+std::string shown(const Node& n, bool top = true) {
+    switch (n.kind) {
+        case Node::Kind::Word:
+            return n.text;
+        case Node::Kind::Seq: {
+            std::string out;
+            for (const Node& c : n.children)
+                out += (out.empty() ? "" : " ") + shown(c, false);
+            return out;
+        }
+        case Node::Kind::Alt: {
+            std::string out;
+            for (const Node& c : n.children)
+                out += (out.empty() ? "" : " | ") + shown(c, false);
+            return top ? out : "(" + out + ")";
+        }
+        case Node::Kind::Opt:
+            return "[" + shown(n.children.front(), true) + "]";
+        case Node::Kind::Rule:
+            return "<" + n.text + ">";
+        case Node::Kind::Slot:
+            return std::string(kSlots[n.index].shown);
+    }
+    return "";
+}
+
+// JSGF words: lowercase letters only (the recogniser's dictionary has no others).
+bool speakable(const std::string& form) {
+    if (form.empty())
+        return false;
+    return std::all_of(form.begin(), form.end(),
+                       [](char c) { return (c >= 'a' && c <= 'z') || c == ' '; });
+}
+
+struct JsgfWriter {
+    std::vector<std::string> slot_alternatives[std::size(kSlots)];
+
+    explicit JsgfWriter(const Vocabulary& words) {
+        const auto add = [&](SlotKind kind, const std::string& form) {
+            auto& list = slot_alternatives[static_cast<std::size_t>(kind)];
+            if (speakable(form) && std::find(list.begin(), list.end(), form) == list.end())
+                list.push_back(form);
+        };
+        const auto spoken = [](const Word& w) {
+            std::vector<std::string> forms;
+            for (const std::string& s : w.spoken)
+                forms.push_back(join(detail::name_words(s)));
+            if (forms.empty())
+                forms.push_back(join(detail::name_words(w.key)));
+            return forms;
+        };
+        for (const Vocabulary::Type& t : words.types) {
+            const bool selectable = std::any_of(t.attributes.begin(), t.attributes.end(),
+                                                [](const Word& w) { return w.key == "selected"; });
+            for (const std::string& f : detail::type_forms(t.name)) {
+                if (selectable)
+                    add(SlotKind::Selectable, f);
+                if (t.can_add)
+                    add(SlotKind::Addable, f);
+            }
+            for (const Word& w : t.attributes)
+                for (const std::string& f : spoken(w)) {
+                    if (w.key != "selected")
+                        add(SlotKind::Target, f);
+                    add(SlotKind::Attribute, f);
+                }
+        }
+        for (const Word& w : words.parameters)
+            for (const std::string& f : spoken(w))
+                add(SlotKind::Target, f);
+        for (const Word& w : words.material_attributes)
+            for (const std::string& f : spoken(w)) {
+                add(SlotKind::Target, f);
+                add(SlotKind::Attribute, f);
+            }
+        for (const std::string& name : words.data_sets)
+            add(SlotKind::DataSet, join(detail::name_words(name)));
+    }
+
+    // The expansion of `n`; none: it can match nothing here (typed-only word, empty list);
+    // "": it matches only the empty phrase.
+    std::optional<std::string> expansion(const Node& n, bool top = true) const {
+        switch (n.kind) {
+            case Node::Kind::Word:
+                if (n.typed_only)
+                    return std::nullopt;
+                return n.text;
+            case Node::Kind::Seq: {
+                std::string out;
+                for (const Node& c : n.children) {
+                    const auto e = expansion(c, false);
+                    if (!e)
+                        return std::nullopt;
+                    if (!e->empty())
+                        out += (out.empty() ? "" : " ") + *e;
+                }
+                return out;
+            }
+            case Node::Kind::Alt: {
+                std::vector<std::string> parts;
+                bool empty = false;
+                for (const Node& c : n.children) {
+                    const auto e = expansion(c, false);
+                    if (!e)
+                        continue;
+                    if (e->empty())
+                        empty = true;
+                    else
+                        parts.push_back(*e);
+                }
+                if (parts.empty())
+                    return empty ? std::optional<std::string>("") : std::nullopt;
+                const std::string body = join(parts, " | ");
+                if (empty)
+                    return "[" + body + "]";
+                return top || parts.size() == 1 ? body : "(" + body + ")";
+            }
+            case Node::Kind::Opt: {
+                const auto e = expansion(n.children.front(), true);
+                if (!e || e->empty())
+                    return std::string();
+                return "[" + *e + "]";
+            }
+            case Node::Kind::Rule: {
+                const auto e = expansion(grammar().rules[n.index], true);
+                if (!e)
+                    return std::nullopt;
+                return e->empty() ? "" : "<" + n.text + ">";
+            }
+            case Node::Kind::Slot: {
+                const SlotInfo& info = kSlots[n.index];
+                if (info.kind == SlotKind::Number || info.kind == SlotKind::Count ||
+                    info.kind == SlotKind::Vector)
+                    return "<" + std::string(info.name) + ">";
+                if (slot_alternatives[n.index].empty())
+                    return std::nullopt;
+                return "<" + std::string(info.name) + ">";
+            }
+        }
+        return std::nullopt;
+    }
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// The interface
+// ---------------------------------------------------------------------------------------------
+
+ParseResult parse(std::string_view phrase, const Vocabulary& words, ParseOptions options) {
+    constexpr std::size_t kMaxLength = 1000;
+    constexpr std::size_t kMaxWords = 64;
+    ParseResult result;
+    if (phrase.size() > kMaxLength) {
+        result.error = "phrase too long (" + std::to_string(phrase.size()) +
+                       " characters; at most " + std::to_string(kMaxLength) + ")";
+        return result;
+    }
+    std::vector<Token> tokens = detail::tokenize(phrase);
+    // Politeness is allowed at either end.
+    while (!tokens.empty() && tokens.front().text == "please" && !tokens.front().number)
+        tokens.erase(tokens.begin());
+    while (!tokens.empty() && tokens.back().text == "please" && !tokens.back().number)
+        tokens.pop_back();
+    if (tokens.empty()) {
+        result.error = "empty phrase; say help for the commands";
+        return result;
+    }
+    if (tokens.size() > kMaxWords) {
+        result.error = "phrase too long (" + std::to_string(tokens.size()) + " words; at most " +
+                       std::to_string(kMaxWords) + ")";
+        return result;
+    }
+    for (const Token& t : tokens)
+        if (t.non_finite) {
+            result.error = "'" + t.text + "' is not a finite number";
+            return result;
+        }
+
+    const Lexicon lexicon(words);
+    Context ctx{words, lexicon, options, {}};
+    Matcher matcher(tokens, lexicon);
+    std::string first_error;
+    bool matched = false;
+    const Grammar& g = grammar();
+    for (std::size_t f = 0; f < g.forms.size() && !result.command; ++f) {
+        auto finish = [&](std::size_t pos) {
+            if (pos != tokens.size()) {
+                matcher.expect(pos, "the end");
+                return false;
+            }
+            matched = true;
+            Command command;
+            ctx.error.clear();
+            if (kForms[f].build(matcher.match(), ctx, command)) {
+                result.command = std::move(command);
+                return true;
+            }
+            if (first_error.empty())
+                first_error = ctx.error;
+            return false;
+        };
+        matcher.node(g.forms[f], 0, finish);
+    }
+    if (result.command)
+        return result;
+    if (matched) {
+        result.error = first_error;
+        return result;
+    }
+    // No form matched: name the word where the furthest attempt stopped.
+    const std::size_t at = matcher.furthest();
+    std::vector<std::string> before;
+    for (std::size_t i = 0; i < at && i < tokens.size(); ++i)
+        before.push_back(tokens[i].text == "comma" ? "," : tokens[i].text);
+    std::vector<std::string> expected = matcher.expected();
+    if (at == 0) {
+        std::vector<std::string> firsts;
+        for (const std::string& e : expected)
+            if (std::find(firsts.begin(), firsts.end(), e) == firsts.end())
+                firsts.push_back(e);
+        result.error = "'" + tokens.front().text + "' is not a command (" + list_of(firsts, 12) +
+                       "; say help)";
+        return result;
+    }
+    std::string prefix = join(before);
+    for (std::size_t p; (p = prefix.find(" ,")) != std::string::npos;)
+        prefix.erase(p, 1);
+    std::string wanted;
+    for (std::size_t i = 0; i < expected.size(); ++i)
+        wanted += (i == 0 ? "" : i + 1 == expected.size() ? " or " : ", ") + expected[i];
+    if (at >= tokens.size())
+        result.error = "'" + prefix + "' is incomplete; expected " + wanted;
+    else
+        result.error =
+            "'" + tokens[at].text + "' does not fit after '" + prefix + "'; expected " + wanted;
+    return result;
+}
+
+std::string jsgf(const Vocabulary& words) {
+    const JsgfWriter writer(words);
+    const Grammar& g = grammar();
+    std::string rules;
+    std::vector<std::string> public_parts;
+    for (std::size_t f = 0; f < g.forms.size(); ++f) {
+        const auto e = writer.expansion(g.forms[f]);
+        if (!e || e->empty())
+            continue;
+        public_parts.push_back("<" + std::string(kForms[f].id) + ">");
+        rules += "<" + std::string(kForms[f].id) + "> = " + *e + ";\n";
+    }
+    for (std::size_t r = 0; r < g.rules.size(); ++r) {
+        const auto e = writer.expansion(g.rules[r]);
+        if (e && !e->empty())
+            rules += "<" + std::string(kRules[r].name) + "> = " + *e + ";\n";
+    }
+    for (std::size_t s = 0; s < std::size(kSlots); ++s)
+        if (!writer.slot_alternatives[s].empty())
+            rules += "<" + std::string(kSlots[s].name) +
+                     "> = " + join(writer.slot_alternatives[s], " | ") + ";\n";
+    rules += "<count> = <integer>;\n";
+    rules += "<vector> = <number> comma <number> [comma <number> [comma <number>]];\n";
+    rules += detail::number_jsgf_rules();
+    return "#JSGF V1.0;\n\ngrammar viper;\n\npublic <command> = [please] (" +
+           join(public_parts, " | ") + ") [please];\n\n" + rules;
+}
+
+namespace {
+
+std::string word_list(const std::vector<Word>& words) {
+    std::vector<std::string> out;
+    for (const Word& w : words) {
+        std::string entry = key_form(w.key);
+        std::vector<std::string> spoken;
+        for (const std::string& s : w.spoken)
+            if (join(detail::name_words(s)) != entry)
+                spoken.push_back(s);
+        if (!spoken.empty())
+            entry += " (" + join(spoken, ", ") + ")";
+        out.push_back(entry + " " + type_name(w.type));
+    }
+    return out.empty() ? "none" : join(out, ", ");
+}
+
+}  // namespace
+
+std::string help_text(const Vocabulary& words) {
+    const Grammar& g = grammar();
+    std::string out =
+        "Commands (typed or said; [optional], (a | b) alternatives, \"please\" allowed):\n";
+    for (std::size_t f = 0; f < g.forms.size(); ++f)
+        out += "  " + shown(g.forms[f]) + "\n      e.g. \"" + std::string(kForms[f].example) +
+               "\": " + std::string(kForms[f].meaning) + "\n";
+    out += "where\n";
+    for (std::size_t r = 0; r < g.rules.size(); ++r)
+        out += "  <" + std::string(kRules[r].name) + "> = " + shown(g.rules[r]) + "  (" +
+               std::string(kRules[r].meaning) + ")\n";
+    for (const std::string& line : detail::number_grammar_lines())
+        out += "  " + line + "\n";
+    out += "  <count> = a whole <number>; <x, y[, z[, w]]> = numbers separated by commas\n";
+    out += "Words of this data set:\n";
+    std::vector<std::string> types;
+    for (const Vocabulary::Type& t : words.types) {
+        const Lexicon one(Vocabulary{{t}, {}, {}, {}});
+        std::string entry = one.types.front().shown;
+        std::vector<std::string> can;
+        if (one.types.front().selectable)
+            can.push_back("select");
+        if (t.can_add)
+            can.push_back("add");
+        if (!can.empty())
+            entry += " (" + join(can, ", ") + ")";
+        types.push_back(entry);
+    }
+    out += "  <type>: " + (types.empty() ? std::string("none") : join(types, ", ")) + "\n";
+    for (const Vocabulary::Type& t : words.types)
+        out += "  attributes of " + detail::plural(key_form(t.name)) + ": " +
+               word_list(t.attributes) + "\n";
+    out += "  material attributes: " + word_list(words.material_attributes) + "\n";
+    out += "  parameters: " + word_list(words.parameters) + "\n";
+    out += "  data sets: " +
+           (words.data_sets.empty() ? std::string("none") : join(words.data_sets, ", ")) + "\n";
+    return out;
+}
+
+std::string grammar_markdown() {
+    const Grammar& g = grammar();
+    const auto escape = [](std::string s) {
+        for (std::size_t p = 0; (p = s.find('|', p)) != std::string::npos; p += 2)
+            s.replace(p, 1, "\\|");
+        return s;
+    };
+    std::string out =
+        "| Phrase | Example | Command |\n"
+        "|---|---|---|\n";
+    for (std::size_t f = 0; f < g.forms.size(); ++f)
+        out += "| `" + escape(shown(g.forms[f])) + "` | " + std::string(kForms[f].example) + " | " +
+               std::string(kForms[f].meaning) + " |\n";
+    out += "\nwhere\n\n";
+    for (std::size_t r = 0; r < g.rules.size(); ++r)
+        out += "- `<" + std::string(kRules[r].name) + "> = " + shown(g.rules[r]) +
+               "`: " + std::string(kRules[r].meaning) + "\n";
+    for (const std::string& line : detail::number_grammar_lines())
+        out +=
+            "- `" + line.substr(0, line.find(", or digits")) + "`" +
+            (line.find(", or digits") != std::string::npos ? line.substr(line.find(", or digits"))
+                                                           : std::string()) +
+            "\n";
+    out +=
+        "- `<count>`: a whole `<number>`; `<x, y[, z[, w]]>`: two to four numbers separated by "
+        "commas (\"comma\" when spoken)\n"
+        "- `<type>`, `<name>`, `<data set>`: the object types, attributes, material attributes, "
+        "parameters and data sets of the active data set (`help` lists them); a name is said "
+        "with spaces for underscores (`time step` or `dt`, `angular velocity`)\n";
+    return out;
+}
+
+}  // namespace viper::steering
