@@ -153,8 +153,8 @@ constexpr FormText kForms[] = {
     {"subtract", "subtract <amount> from <thing>", "subtract one from gravity dot y",
      "Modify: v = v − m", build_subtract},
     {"addobjects",
-     "add (a:one | an:one | <count>) [more | new] (<addable> | objects:objects) [with at most "
-     "<count:tries> tries]",
+     "add (a:one | an:one | <count>) [more | new] (<addable> | objects:objects | object:objects) "
+     "[with at most <count:tries> tries]",
      "add ten spheres",
      "AddObjects at random positions in the domain (after the tries: the least intersecting "
      "one); \"objects\" spreads them over the types that can be added",
@@ -417,10 +417,9 @@ struct Lexicon {
             list.insert(list.end(), forms.begin(), forms.end());
         };
         for (const TypeEntry& t : types) {
-            if (t.selectable)
-                add(SlotKind::Selectable, t.forms);
-            if (t.can_add)
-                add(SlotKind::Addable, t.forms);
+            // Every type, so that "select all walls" is answered "walls cannot be selected".
+            add(SlotKind::Selectable, t.forms);
+            add(SlotKind::Addable, t.forms);
             for (const Named& a : t.attributes) {
                 add(SlotKind::Target, a.forms);
                 add(SlotKind::Attribute, a.forms);
@@ -487,6 +486,20 @@ struct Context {
     ParseOptions options;
     std::string error;
 };
+
+// The words of tokens[begin, end) as a data set's name is matched (detail::name_words): commas
+// dropped, digits as number words.
+std::string data_set_words(const std::vector<Token>& tokens, std::size_t begin, std::size_t end) {
+    std::string out;
+    for (std::size_t i = begin; i < end; ++i) {
+        if (tokens[i].text == "comma")
+            continue;
+        if (!out.empty())
+            out += ' ';
+        out += tokens[i].number ? number_words(*tokens[i].number) : tokens[i].text;
+    }
+    return out;
+}
 
 // A non-owning callable reference for the matcher's continuations.
 class Continuation {
@@ -640,11 +653,18 @@ class Matcher {
         std::vector<std::pair<std::size_t, bool>> spans;  // end, exact
         std::string span;
         for (std::size_t end = pos; end < tokens_.size() && end - pos < kLongest; ++end) {
-            if (tokens_[end].number || tokens_[end].text == "comma")
-                break;
-            if (!span.empty())
-                span += ' ';
-            span += tokens_[end].text;
+            if (info.kind == SlotKind::DataSet) {
+                // A data set's name may hold commas and digits ("lab, wet", "lab 2").
+                if (end == pos && tokens_[end].text == "comma")
+                    break;
+                span = data_set_words(tokens_, pos, end + 1);
+            } else {
+                if (tokens_[end].number || tokens_[end].text == "comma")
+                    break;
+                if (!span.empty())
+                    span += ' ';
+                span += tokens_[end].text;
+            }
             const bool exact = std::binary_search(forms.begin(), forms.end(), span);
             bool near = false;
             if (!exact)
@@ -698,6 +718,9 @@ std::string key_form(const std::string& key) {
     return join(detail::name_words(key));
 }
 // "float3", "uint": the element type as the messages name it.
+std::string with_article(const std::string& noun) {
+    return (noun == "int" ? "an " : "a ") + noun;
+}
 std::string type_name(ElementType type) {
     std::string out(to_string(type));
     for (char& c : out)
@@ -730,7 +753,7 @@ std::string Matcher::slot_description(SlotKind kind) const {
             return "an attribute (" + list_of(unique_in_order(names)) + ")";
         case SlotKind::DataSet:
             for (const Named& d : lexicon_.data_sets)
-                names.push_back(d.key);
+                names.push_back(d.key.find(',') == std::string::npos ? d.key : "'" + d.key + "'");
             return "a data set (" + list_of(names) + ")";
         default:
             return "a number";
@@ -812,9 +835,9 @@ bool apply_component(const Match& m, Context& ctx, Resolved& r,
         return true;
     const char letter = "xyzw"[r.component];
     if (!is_vector(r.type)) {
-        ctx.error = "'dot " + std::string(1, letter) + "' on " + r.shown + ", a " +
-                    type_name(r.type) + "; only vectors have components (" + list_of(vector_names) +
-                    ")";
+        ctx.error = "'dot " + std::string(1, letter) + "' on " + r.shown + ", " +
+                    with_article(type_name(r.type)) + "; only vectors have components (" +
+                    list_of(vector_names) + ")";
         return false;
     }
     const std::size_t count = component_count(r.type);
@@ -822,11 +845,12 @@ bool apply_component(const Match& m, Context& ctx, Resolved& r,
         std::string letters;
         for (std::size_t i = 0; i < count; ++i)
             letters += (i == 0 ? "" : i + 1 == count ? " and " : ", ") + std::string(1, "xyzw"[i]);
-        ctx.error = "'dot " + std::string(1, letter) + "' on " + r.shown + ", a " +
-                    type_name(r.type) + "; its components are " + letters;
+        ctx.error = "'dot " + std::string(1, letter) + "' on " + r.shown + ", " +
+                    with_article(type_name(r.type)) + "; its components are " + letters;
         return false;
     }
     r.name = r.key + "." + letter;
+    r.shown += std::string(" dot ") + letter;
     r.type = component_type(r.type);
     return true;
 }
@@ -961,7 +985,7 @@ bool resolve_type(const Match& m, Context& ctx, bool for_add, std::string& type)
         if (std::find(t.forms.begin(), t.forms.end(), word) == t.forms.end())
             continue;
         if (!able(t)) {
-            ctx.error = t.shown +
+            ctx.error = word +
                         (for_add ? " cannot be added; add " : " cannot be selected; select ") +
                         (able_names.empty() ? "nothing here" : list_of(able_names) + " or objects");
             return false;
@@ -987,7 +1011,8 @@ bool whole(const Match& m, Context& ctx, const Capture& c, const char* what, dou
     const double v = c.numbers.front();
     if (v != std::floor(v) || v < low || v > high) {
         ctx.error = "'" + m.text(c) + "' does not fit " + what + "; give a whole number from " +
-                    detail::digits(low) + " to " + detail::digits(high);
+                    std::to_string(static_cast<std::uint64_t>(low)) + " to " +
+                    std::to_string(static_cast<std::uint64_t>(high));
         return false;
     }
     out = static_cast<std::uint64_t>(v);
@@ -1027,14 +1052,16 @@ bool build_switch_next(const Match&, Context&, Command& out) {
     return true;
 }
 bool build_switch_to(const Match& m, Context& ctx, Command& out) {
-    const std::string word = m.text(*m.capture("dataset"));
+    const Capture& c = *m.capture("dataset");
+    const std::string word = data_set_words(*m.tokens, c.begin, c.end);
     if (const Named* d = find(ctx.lexicon.data_sets, word)) {
         out = SwitchDataSet{d->key};
         return true;
     }
     std::vector<std::pair<std::string, std::string>> candidates;
     for (const Named& d : ctx.lexicon.data_sets)
-        candidates.emplace_back(d.forms.front(), d.key);
+        candidates.emplace_back(d.forms.front(),
+                                d.key.find(',') == std::string::npos ? d.key : "'" + d.key + "'");
     ctx.error = unknown("data set", word, candidates);
     return false;
 }
@@ -1095,7 +1122,7 @@ bool modify(const Match& m, Context& ctx, Op op, std::vector<double> modifier, C
     }
     const std::string text = value ? m.text(*value) : detail::digits(modifier.front());
     const std::string fits =
-        "'" + text + "' does not fit " + r.shown + ", a " + type_name(r.type) + "; ";
+        "'" + text + "' does not fit " + r.shown + ", " + with_article(type_name(r.type)) + "; ";
     const std::size_t components = component_count(r.type);
     if (modifier.size() > 1 && modifier.size() != components) {
         ctx.error = fits + (components == 1 ? "give one number"
@@ -1260,7 +1287,7 @@ bool build_fine_tune(const Match& m, Context& ctx, Command& out) {
         return false;
     }
     if (component_type(r.type) != ElementType::Float) {
-        ctx.error = "'" + r.shown + "' is a " + type_name(r.type) +
+        ctx.error = "'" + r.shown + "' is " + with_article(type_name(r.type)) +
                     "; fine tune needs a float value or vector";
         return false;
     }
@@ -1515,7 +1542,18 @@ ParseResult parse(std::string_view phrase, const Vocabulary& words, ParseOptions
     std::string wanted;
     for (std::size_t i = 0; i < expected.size(); ++i)
         wanted += (i == 0 ? "" : i + 1 == expected.size() ? " or " : ", ") + expected[i];
-    if (at >= tokens.size())
+    // "point one two three four five six seven": say why the seventh digit does not fit.
+    const auto digit = [&](std::size_t i) {
+        return !tokens[i].number && detail::is_number_word(tokens[i].text) &&
+               parse_number_words(tokens[i].text).value_or(10) < 10;
+    };
+    bool seventh_decimal = at < tokens.size() && at >= 7 && tokens[at - 7].text == "point";
+    for (std::size_t i = at - std::min<std::size_t>(at, 6); seventh_decimal && i <= at; ++i)
+        seventh_decimal = digit(i);
+    if (seventh_decimal)
+        result.error = "'" + tokens[at].text + "' does not fit after '" + prefix +
+                       "'; numbers have at most six decimals";
+    else if (at >= tokens.size())
         result.error = "'" + prefix + "' is incomplete; expected " + wanted;
     else
         result.error =

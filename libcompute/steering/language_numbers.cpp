@@ -209,8 +209,8 @@ std::string number_jsgf_rules() {
 
 std::vector<std::string> number_grammar_lines() {
     return {
-        "<number> = [minus | negative] (<integer> [point <digit>{1,6}] | point <digit>{1,6}), "
-        "or digits: 16, -9.81, 1e-4",
+        "<number> = [minus | negative] (<integer> [point <digit>{1,6}] | point <digit>{1,6}) "
+        "(at most six decimals), or digits: 16, -9.81, 1e-4",
         "<integer> = zero | <below1000> (billion | million | thousand) [[and] <the rest>] | "
         "<below1000>",
         "<below1000> = <one..nine> hundred [[and] <below100>] | <below100>",
