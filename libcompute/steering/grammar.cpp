@@ -15,6 +15,7 @@
 // Vocabulary and checks them against the data model's types. The JSGF text and the help are
 // the same patterns printed, so the recogniser hears exactly the phrases the parser reads.
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -385,6 +386,8 @@ struct Lexicon {
     std::vector<Named> parameters, materials, data_sets;
     // The forms each name slot may match (several entries may share a form).
     std::vector<std::string> slot_forms[std::size(kSlots)];
+    std::vector<std::size_t> slot_form_words[std::size(kSlots)];  // words of each form
+    std::size_t most_words[std::size(kSlots)] = {};
 
     explicit Lexicon(const Vocabulary& words) {
         for (const Vocabulary::Type& t : words.types) {
@@ -433,9 +436,16 @@ struct Lexicon {
         }
         for (const Named& d : data_sets)
             add(SlotKind::DataSet, d.forms);
-        for (auto& list : slot_forms) {
+        for (std::size_t k = 0; k < std::size(kSlots); ++k) {
+            auto& list = slot_forms[k];
             std::sort(list.begin(), list.end());
             list.erase(std::unique(list.begin(), list.end()), list.end());
+            for (const std::string& f : list) {
+                const auto count =
+                    static_cast<std::size_t>(std::count(f.begin(), f.end(), ' ')) + 1;
+                slot_form_words[k].push_back(count);
+                most_words[k] = std::max(most_words[k], count);
+            }
         }
     }
 };
@@ -517,8 +527,13 @@ class Continuation {
 class Matcher {
   public:
     Matcher(const std::vector<Token>& tokens, const Lexicon& lexicon)
-        : tokens_(tokens), lexicon_(lexicon) {
+        : tokens_(tokens),
+          lexicon_(lexicon),
+          number_memo_(tokens.size() + 1),
+          span_memo_(tokens.size() + 1) {
         match_.tokens = &tokens;
+        for (const Token& t : tokens)
+            words_.push_back(t.text);
     }
 
     // Enumerates every way `node` matches from `pos`; stops when `next` returns true.
@@ -583,7 +598,12 @@ class Matcher {
     }
 
     // The numbers that start at `pos`, longest first: one token in digits, or number words.
-    std::vector<std::pair<std::size_t, double>> numbers_at(std::size_t pos) const {
+    const std::vector<std::pair<std::size_t, double>>& numbers_at(std::size_t pos) {
+        if (!number_memo_[pos])
+            number_memo_[pos] = find_numbers(pos);
+        return *number_memo_[pos];
+    }
+    std::vector<std::pair<std::size_t, double>> find_numbers(std::size_t pos) const {
         std::vector<std::pair<std::size_t, double>> out;
         if (pos >= tokens_.size())
             return out;
@@ -597,9 +617,6 @@ class Matcher {
             ++run;
         if (run == pos)
             return out;
-        words_.clear();
-        for (const Token& t : tokens_)
-            words_.push_back(t.text);
         for (std::size_t end = run; end > pos; --end)
             if (const auto value = detail::number_from_words(words_, pos, end))
                 out.emplace_back(end, *value);
@@ -645,14 +662,17 @@ class Matcher {
         }
     }
 
-    // Spans that are a known name (longest first), then spans close to one (for "did you
-    // mean"); the builder resolves and checks them.
-    bool name_slot(const Node& n, const SlotInfo& info, std::size_t pos, Continuation next) {
-        const auto& forms = lexicon_.slot_forms[static_cast<std::size_t>(info.kind)];
-        constexpr std::size_t kLongest = 6;
+    // Spans that are a known name (longest first), then spans close to one.
+    std::vector<std::pair<std::size_t, bool>> name_spans(const SlotInfo& info,
+                                                         std::size_t pos) const {
+        const auto k = static_cast<std::size_t>(info.kind);
+        const auto& forms = lexicon_.slot_forms[k];
+        const auto& form_words = lexicon_.slot_form_words[k];
+        // Names have at most most_words words (data sets: digits may become several).
+        const std::size_t longest = info.kind == SlotKind::DataSet ? 8 : lexicon_.most_words[k];
         std::vector<std::pair<std::size_t, bool>> spans;  // end, exact
         std::string span;
-        for (std::size_t end = pos; end < tokens_.size() && end - pos < kLongest; ++end) {
+        for (std::size_t end = pos; end < tokens_.size() && end - pos < longest; ++end) {
             if (info.kind == SlotKind::DataSet) {
                 // A data set's name may hold commas and digits ("lab, wet", "lab 2").
                 if (end == pos && tokens_[end].text == "comma")
@@ -668,17 +688,36 @@ class Matcher {
             const bool exact = std::binary_search(forms.begin(), forms.end(), span);
             bool near = false;
             if (!exact)
-                for (const std::string& f : forms)
-                    if (detail::edit_distance(span, f) <= tolerance(f.size())) {
+                for (std::size_t i = 0; i < forms.size(); ++i) {
+                    // A misspelt name keeps its number of words ("time stpe").
+                    if (info.kind != SlotKind::DataSet && form_words[i] != end + 1 - pos)
+                        continue;
+                    const std::string& f = forms[i];
+                    const std::size_t allowed = tolerance(f.size());
+                    // The length difference bounds the distance from below: skip cheaply.
+                    if (span.size() > f.size() + allowed || f.size() > span.size() + allowed)
+                        continue;
+                    if (detail::edit_distance(span, f) <= allowed) {
                         near = true;
                         break;
                     }
+                }
             if (exact || near)
                 spans.emplace_back(end + 1, exact);
         }
         std::stable_sort(spans.begin(), spans.end(), [](const auto& a, const auto& b) {
             return a.second != b.second ? a.second : a.second && a.first > b.first;
         });
+        return spans;
+    }
+
+    // Spans that are a known name (longest first), then spans close to one (for "did you
+    // mean"); the builder resolves and checks them.
+    bool name_slot(const Node& n, const SlotInfo& info, std::size_t pos, Continuation next) {
+        auto& memo = span_memo_[pos][n.index];
+        if (!memo)
+            memo = name_spans(info, pos);
+        const auto& spans = *memo;
         for (const auto& [end, exact] : spans)
             if (with_capture(n, pos, end, {}, next))
                 return true;
@@ -694,7 +733,12 @@ class Matcher {
     Match match_;
     std::size_t furthest_ = 0;
     std::vector<std::string> expected_;
-    mutable std::vector<std::string> words_;
+    std::vector<std::string> words_;  // the tokens' texts, for number_from_words
+    // What numbers_at and name_spans found at each position (backtracking asks again).
+    std::vector<std::optional<std::vector<std::pair<std::size_t, double>>>> number_memo_;
+    std::vector<
+        std::array<std::optional<std::vector<std::pair<std::size_t, bool>>>, std::size(kSlots)>>
+        span_memo_;
 };
 
 // "a, b, c, d, e, ..." of at most five names.
@@ -827,8 +871,12 @@ int component_of(const Match& m) {
     return -1;
 }
 
+std::vector<std::string> vector_names(const std::vector<const std::vector<Named>*>& lists);
+
+// The component named in the match ("dot y") applied to r; the names of vectors in `searched`
+// are the valid ones when the value is no vector.
 bool apply_component(const Match& m, Context& ctx, Resolved& r,
-                     const std::vector<std::string>& vector_names) {
+                     const std::vector<const std::vector<Named>*>& searched) {
     r.component = component_of(m);
     r.name = r.key;
     if (r.component < 0)
@@ -837,7 +885,7 @@ bool apply_component(const Match& m, Context& ctx, Resolved& r,
     if (!is_vector(r.type)) {
         ctx.error = "'dot " + std::string(1, letter) + "' on " + r.shown + ", " +
                     with_article(type_name(r.type)) + "; only vectors have components (" +
-                    list_of(vector_names) + ")";
+                    list_of(vector_names(searched)) + ")";
         return false;
     }
     const std::size_t count = component_count(r.type);
@@ -913,7 +961,7 @@ bool resolve_thing(const Match& m, Context& ctx, Resolved& r) {
     r.key = found->key;
     r.shown = key_form(found->key);
     r.type = found->type;
-    return apply_component(m, ctx, r, vector_names(searched));
+    return apply_component(m, ctx, r, searched);
 }
 
 // <property> of objects of `type` (empty: of any present type; `selectable_only` for filters).
@@ -960,7 +1008,7 @@ bool resolve_property(const Match& m, Context& ctx, const std::string& type, boo
     r.key = found->key;
     r.shown = key_form(found->key);
     r.type = found->type;
-    return apply_component(m, ctx, r, vector_names(searched));
+    return apply_component(m, ctx, r, searched);
 }
 
 // An object type (or "objects": empty) that can be selected / added.
@@ -1454,6 +1502,42 @@ struct JsgfWriter {
     }
 };
 
+bool same_words(const std::vector<Word>& a, const std::vector<Word>& b) {
+    if (a.size() != b.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].key != b[i].key || a[i].type != b[i].type || a[i].spoken != b[i].spoken)
+            return false;
+    return true;
+}
+bool same_vocabulary(const Vocabulary& a, const Vocabulary& b) {
+    if (a.types.size() != b.types.size() || a.data_sets != b.data_sets ||
+        !same_words(a.parameters, b.parameters) ||
+        !same_words(a.material_attributes, b.material_attributes))
+        return false;
+    for (std::size_t i = 0; i < a.types.size(); ++i)
+        if (a.types[i].name != b.types[i].name || a.types[i].can_add != b.types[i].can_add ||
+            !same_words(a.types[i].attributes, b.types[i].attributes))
+            return false;
+    return true;
+}
+
+// The Lexicon of the vocabulary last parsed against on this thread, made again when the
+// vocabulary differs (comparing costs far less than building: one parse is a few microseconds).
+const Lexicon& lexicon_of(const Vocabulary& words) {
+    struct Cached {
+        Vocabulary words;
+        std::optional<Lexicon> lexicon;
+    };
+    thread_local Cached cache;
+    if (!cache.lexicon || !same_vocabulary(cache.words, words)) {
+        cache.lexicon.reset();
+        cache.words = words;
+        cache.lexicon.emplace(words);
+    }
+    return *cache.lexicon;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -1490,7 +1574,7 @@ ParseResult parse(std::string_view phrase, const Vocabulary& words, ParseOptions
             return result;
         }
 
-    const Lexicon lexicon(words);
+    const Lexicon& lexicon = lexicon_of(words);
     Context ctx{words, lexicon, options, {}};
     Matcher matcher(tokens, lexicon);
     std::string first_error;

@@ -2,10 +2,12 @@
 // tokens, the names of types, attributes, parameters and data sets, their spoken forms, and the
 // edit distance behind "did you mean" (thesis §5.3, §6).
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <span>
 #include <string>
 #include <system_error>
 
@@ -180,7 +182,18 @@ std::vector<std::string> spoken_forms_of_key(std::string_view key) {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
     const std::size_t n = a.size(), m = b.size();
-    std::vector<std::size_t> prev2(m + 1), prev(m + 1), row(m + 1);
+    // Three rows; on the stack for names of ordinary length.
+    constexpr std::size_t kStack = 64;
+    std::array<std::size_t, 3 * kStack> stack{};
+    std::vector<std::size_t> heap;
+    std::size_t* rows = stack.data();
+    if (m + 1 > kStack) {
+        heap.resize(3 * (m + 1));
+        rows = heap.data();
+    }
+    const std::size_t width = m + 1 > kStack ? m + 1 : kStack;
+    std::span<std::size_t> prev2(rows, m + 1), prev(rows + width, m + 1),
+        row(rows + 2 * width, m + 1);
     for (std::size_t j = 0; j <= m; ++j)
         prev[j] = j;
     for (std::size_t i = 1; i <= n; ++i) {
@@ -191,8 +204,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
             if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
                 row[j] = std::min(row[j], prev2[j - 2] + 1);
         }
-        prev2.swap(prev);
-        prev.swap(row);
+        std::swap(prev2, prev);
+        std::swap(prev, row);
     }
     return prev[m];
 }
