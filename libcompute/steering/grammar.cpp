@@ -130,7 +130,7 @@ constexpr FormText kForms[] = {
     {"selectall", "select (all | everything)", "select all",
      "Select every object of every selectable type", build_select_all},
     {"select",
-     "select [all:all | every:all | <count> [random:random]] [of] [the] (<selectable> | "
+     "select [all:all | every:all | [the] [first] <count> [random:random]] [of] [the] (<selectable> | "
      "objects:objects | everything:objects) [<filter>]",
      "select sixteen of the spheres with radius larger than zero point one",
      "Select the first n (or n random, or all) matching objects; \"objects\" spreads the count "
@@ -1385,6 +1385,21 @@ std::string shown(const Node& n, bool top = true) {
     return "";
 }
 
+// The words of the table marked '#': typed, never heard (not in the recogniser's dictionary).
+void collect_typed_only(const Node& n, std::vector<std::string>& out) {
+    if (n.kind == Node::Kind::Word && n.typed_only &&
+        std::find(out.begin(), out.end(), n.text) == out.end())
+        out.push_back(n.text);
+    for (const Node& c : n.children)
+        collect_typed_only(c, out);
+}
+std::string typed_only_words() {
+    std::vector<std::string> out;
+    for (const Node& f : grammar().forms)
+        collect_typed_only(f, out);
+    return join(out, ", ");
+}
+
 // JSGF words: lowercase letters only (the recogniser's dictionary has no others).
 bool speakable(const std::string& form) {
     if (form.empty())
@@ -1706,6 +1721,7 @@ std::string help_text(const Vocabulary& words) {
     for (const std::string& line : detail::number_grammar_lines())
         out += "  " + line + "\n";
     out += "  <count> = a whole <number>; <x, y[, z[, w]]> = numbers separated by commas\n";
+    out += "  typed only (the recogniser does not hear them): " + typed_only_words() + "\n";
     out += "Words of this data set:\n";
     std::vector<std::string> types;
     for (const Vocabulary::Type& t : words.types) {
@@ -1759,7 +1775,9 @@ std::string grammar_markdown() {
         "commas (\"comma\" when spoken)\n"
         "- `<type>`, `<name>`, `<data set>`: the object types, attributes, material attributes, "
         "parameters and data sets of the active data set (`help` lists them); a name is said "
-        "with spaces for underscores (`time step` or `dt`, `angular velocity`)\n";
+        "with spaces for underscores (`time step` or `dt`, `angular velocity`)\n"
+        "- typed only (not in the recogniser's grammar, whose words are all in its dictionary): " +
+        typed_only_words() + "\n";
     return out;
 }
 

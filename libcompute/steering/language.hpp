@@ -31,6 +31,10 @@ struct Word {
     ElementType type = ElementType::Float;
 };
 // What a phrase may name: taken from the active data set (and the names of all data sets).
+// A type with a "selected" attribute (operations.hpp) can be selected; "selected" itself is
+// changed by select / select none only, so it is no target of set, double, fine tune (it can be
+// visualized, printed and filtered on). Names resolve parameter first, then attribute, then
+// material attribute; "material density" asks for the material attribute.
 struct Vocabulary {
     struct Type {
         std::string name;  // to_string(ObjectType): "sphere", "sph_particle"
@@ -44,6 +48,8 @@ struct Vocabulary {
 };
 Vocabulary vocabulary_of(const DataSets& data_sets);
 
+// Select{random}.seed and AddObjects.seed are `seed` (describe() leaves seeds out, so
+// parse(describe(c), words, {.seed = s}) == c for every c parsed with seed s).
 struct ParseOptions {
     std::uint64_t seed = 0;  // for Select{random} and AddObjects
 };
@@ -54,7 +60,9 @@ struct ParseResult {
 ParseResult parse(std::string_view phrase, const Vocabulary& words, ParseOptions options = {});
 
 // The JSGF grammar of every phrase parse() accepts with these words (numbers included), for
-// the speech recogniser (speech.hpp).
+// the speech recogniser (speech.hpp). Names appear by their spoken forms where they have any
+// ("time step", "s p h particles"), else by their keys; a few typed words the recogniser's
+// dictionary lacks ("unfreeze", "deselect") have spoken twins ("thaw", "select none").
 std::string jsgf(const Vocabulary& words);
 // The `help` text: every phrase form with an example, and the words of this vocabulary.
 std::string help_text(const Vocabulary& words);

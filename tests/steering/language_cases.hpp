@@ -112,6 +112,7 @@ inline const std::vector<Case>& dem_cases() {
         {"select objects", select("")},
         {"select sixteen of the spheres", select("sphere", 16)},
         {"select 16 spheres", select("sphere", 16)},
+        {"select the first ten spheres", select("sphere", 10)},
         {"select 16 SPHERES", select("sphere", 16)},
         {"select one sphere", select("sphere", 1)},
         {"select zero spheres", select("sphere", 0)},
