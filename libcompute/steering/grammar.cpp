@@ -127,10 +127,11 @@ constexpr FormText kForms[] = {
      "SwitchDataSet by name", build_switch_to},
     {"selectnone", "select (none | nothing) | #deselect [all | everything] | clear [the] selection",
      "select none", "SelectNone: clear the selection", build_select_none},
-    {"selectall", "select (all | everything)", "select all",
+    {"selectall", "select (all:objects | everything:objects)", "select all",
      "Select every object of every selectable type", build_select_all},
     {"select",
-     "select [all:all | every:all | [the] [first] <count> [random:random]] [of] [the] (<selectable> | "
+     "select [all:all | every:all | [the] [first] <count> [random:random]] [of] [the] "
+     "(<selectable> | "
      "objects:objects | everything:objects) [<filter>]",
      "select sixteen of the spheres with radius larger than zero point one",
      "Select the first n (or n random, or all) matching objects; \"objects\" spreads the count "
@@ -490,8 +491,8 @@ struct Match {
     }
 };
 
+// What a builder works with: the vocabulary's words, the options, and where it says why not.
 struct Context {
-    const Vocabulary& words;
     const Lexicon& lexicon;
     ParseOptions options;
     std::string error;
@@ -1118,10 +1119,8 @@ bool build_select_none(const Match&, Context&, Command& out) {
     return true;
 }
 bool build_select_all(const Match& m, Context& ctx, Command& out) {
-    std::string type;
-    Match objects = m;
-    objects.tags.push_back("objects");
-    if (!resolve_type(objects, ctx, false, type))
+    std::string type;  // "objects": every selectable type
+    if (!resolve_type(m, ctx, false, type))
         return false;
     out = Select{};
     return true;
@@ -1590,7 +1589,7 @@ ParseResult parse(std::string_view phrase, const Vocabulary& words, ParseOptions
         }
 
     const Lexicon& lexicon = lexicon_of(words);
-    Context ctx{words, lexicon, options, {}};
+    Context ctx{lexicon, options, {}};
     Matcher matcher(tokens, lexicon);
     std::string first_error;
     bool matched = false;
