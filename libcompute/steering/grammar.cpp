@@ -373,7 +373,7 @@ void add_candidates(std::vector<std::pair<std::string, std::string>>& out,
                     const std::vector<Named>& names) {
     for (const Named& n : names)
         for (const std::string& f : n.forms)
-            out.emplace_back(f, key_form(n.key));
+            out.emplace_back(f, n.forms.front());
 }
 const Named* find(const std::vector<Named>& names, const std::string& form) {
     for (const Named& n : names)
@@ -437,7 +437,7 @@ std::vector<std::string> vector_names(const std::vector<const std::vector<Named>
     for (const auto* list : lists)
         for (const Named& n : *list)
             if (is_vector(n.type))
-                out.push_back(key_form(n.key));
+                out.push_back(n.forms.front());
     return unique_in_order(out);
 }
 
@@ -488,7 +488,7 @@ bool resolve_thing(const Match& m, Context& ctx, Resolved& r) {
         }
     }
     r.key = found->key;
-    r.shown = key_form(found->key);
+    r.shown = found->forms.front();
     r.type = found->type;
     return apply_component(m, ctx, r, searched);
 }
@@ -535,7 +535,7 @@ bool resolve_property(const Match& m, Context& ctx, const std::string& type, boo
         }
     }
     r.key = found->key;
-    r.shown = key_form(found->key);
+    r.shown = found->forms.front();
     r.type = found->type;
     return apply_component(m, ctx, r, searched);
 }

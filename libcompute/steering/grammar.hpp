@@ -84,7 +84,7 @@ const Grammar& grammar();
 // ---- the words of a vocabulary, as the parser matches them ----
 struct Named {
     std::string key;
-    std::vector<std::string> forms;  // every form the parser accepts, as joined words
+    std::vector<std::string> forms;  // every form the parser accepts; front(): the key with spaces
     ElementType type = ElementType::Float;
 };
 struct TypeEntry {

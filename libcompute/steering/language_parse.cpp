@@ -341,17 +341,17 @@ std::string Matcher::slot_description(SlotKind kind) const {
             return "an object type (" + list_of(names) + ")";
         case SlotKind::Target:
             for (const Named& p : lexicon_.parameters)
-                names.push_back(key_form(p.key));
+                names.push_back(p.forms.front());
             for (const TypeEntry& t : lexicon_.types)
                 for (const Named& a : t.attributes)
-                    names.push_back(key_form(a.key));
+                    names.push_back(a.forms.front());
             return "a parameter or attribute (" + list_of(unique_in_order(names)) + ")";
         case SlotKind::Attribute:
             for (const TypeEntry& t : lexicon_.types)
                 for (const Named& a : t.attributes)
-                    names.push_back(key_form(a.key));
+                    names.push_back(a.forms.front());
             for (const Named& m : lexicon_.materials)
-                names.push_back(key_form(m.key));
+                names.push_back(m.forms.front());
             return "an attribute (" + list_of(unique_in_order(names)) + ")";
         case SlotKind::DataSet:
             for (const Named& d : lexicon_.data_sets)
