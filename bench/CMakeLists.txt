@@ -15,6 +15,10 @@ viper_set_warnings(labsphere_benchmark)
 add_executable(sph_benchmark sph_benchmark.cpp)
 target_link_libraries(sph_benchmark PRIVATE viper::simulators benchmark::benchmark)
 viper_set_warnings(sph_benchmark)
+add_executable(steering_selection_benchmark steering_selection_benchmark.cpp)
+target_link_libraries(steering_selection_benchmark PRIVATE viper::steering viper::simulators
+                      benchmark::benchmark)
+viper_set_warnings(steering_selection_benchmark)
 if(VIPER_BUILD_VIEWER)
   # Needs an X display: run under xvfb-run (docs/benchmarks.md, "Viewer").
   add_executable(viewer_benchmark viewer_benchmark.cpp)

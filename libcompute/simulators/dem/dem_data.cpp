@@ -96,9 +96,21 @@ ObjectGroup& add_sphere_group(DataSet& data_set, std::string name) {
     spheres.add_attribute("mass", ElementType::Float, 1.f, kSim);
     spheres.add_attribute("material", ElementType::UInt, 0u, kSimViz);
     spheres.add_attribute("max_overlap", ElementType::Float, 0.f, kSim);
+    add_selection_attribute(spheres);
     // position/position_low form one value: lock them together.
     spheres.share_mutex({"position", "position_low"});
     return spheres;
+}
+
+Attribute& add_selection_attribute(ObjectGroup& group) {
+    if (group.has_attribute(kSelected))
+        return group.attribute(kSelected);
+    return group.add_attribute(kSelected, ElementType::UInt, 0u, BufferFlags::Visualization);
+}
+
+bool is_selectable(ObjectType type) {
+    return type == ObjectType::Sphere || type == ObjectType::Wedge || type == ObjectType::Sink ||
+           type == ObjectType::SphParticle;
 }
 
 ObjectGroup& add_wall_group(DataSet& data_set, std::string name) {

@@ -18,6 +18,11 @@ namespace viper::dem {
 
 inline constexpr const char* kSpheres = "spheres";  // default sphere group name
 inline constexpr const char* kWalls = "walls";      // default wall group name
+// The selection of the steering layer (thesis §6.1; libcompute/steering/operations.hpp): a UInt
+// attribute, 1 for a selected object, on every group a user can select (spheres, LabSphere
+// wedges and sinks, SPH particles), added when the group is built so that it is part of the
+// initial state a reset restores. The viewer's halo shows it (viewer/render_settings.hpp).
+inline constexpr const char* kSelected = "selected";
 
 using Double3 = std::array<double, 3>;
 
@@ -67,6 +72,11 @@ struct StepParameters {
 DataSet& make_dem_data_set(DataSet& data_set, const StepParameters& parameters = {});
 
 ObjectGroup& add_sphere_group(DataSet& data_set, std::string name = kSpheres);
+// Adds kSelected (UInt 0, a visualization buffer only) unless the group has it; returns it.
+Attribute& add_selection_attribute(ObjectGroup& group);
+// The object types that carry kSelected: sphere, wedge, sink, sph_particle (checkpoints written
+// before the selection existed get it on loading, checkpoint.cpp).
+bool is_selectable(ObjectType type);
 ObjectGroup& add_wall_group(DataSet& data_set, std::string name = kWalls);
 
 std::uint32_t add_material(DataSet& data_set, const Material& material);

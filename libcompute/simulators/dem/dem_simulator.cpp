@@ -286,6 +286,14 @@ void DemSimulator::upload_pair_table() {
 
 void DemSimulator::upload_dirty() {
     auto& set = data_sets().active();
+    // What bind() derives from the data: the material count (the pair table's size and the
+    // kernels' bound on the ids; steering splits materials, thesis §6.5) and the largest radius
+    // (the broad phase's cell size and skin): a command that changed either binds again.
+    if (set.materials().size() != bound_->materials ||
+        !set.group(options_.spheres).attribute("radius").dirty().empty()) {
+        bind();
+        return;
+    }
     push_dirty(set, context().buffers(), BufferRole::Simulation);
     bool materials_changed = false;
     for (const Attribute& attribute : set.materials().attributes())

@@ -35,6 +35,7 @@ ObjectGroup& wedge_group(DataSet& data_set) {
     wedges.add_attribute("corner_c", ElementType::Float3, Float3{}, kSimViz);
     wedges.add_attribute("normal", ElementType::Float3, Float3{0, 0, 1}, kSim);
     wedges.add_attribute("material", ElementType::UInt, 0u, kSim);
+    dem::add_selection_attribute(wedges);
     return wedges;
 }
 
@@ -47,6 +48,7 @@ ObjectGroup& sink_group(DataSet& data_set) {
     sinks.add_attribute("strength", ElementType::Float, 0.f, kSim);
     sinks.add_attribute("range", ElementType::Float, 0.f, kSim);
     sinks.add_attribute("captured_count", ElementType::UInt, 0u, kSim);
+    dem::add_selection_attribute(sinks);
     return sinks;
 }
 

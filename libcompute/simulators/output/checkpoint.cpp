@@ -408,6 +408,16 @@ void restore_group(ObjectGroup& group, const GroupRecord& record) {
         copy_bytes(*attributes[i], record.attributes[i].bytes);
     }
     share_mutexes(record.attributes, attributes);
+    // Checkpoints written before steering existed have no selection: nothing is selected, now
+    // and in the initial state a reset restores (dem_data.hpp, kSelected).
+    if (dem::is_selectable(group.type()) && !group.has_attribute(dem::kSelected)) {
+        Attribute& selected = dem::add_selection_attribute(group);
+        if (record.has_initial) {
+            selected.resize(static_cast<std::size_t>(record.initial_size));
+            selected.capture_initial();
+            selected.resize(group.size());
+        }
+    }
 }
 
 DataSet restore_data_set(const DataSetRecord& record) {

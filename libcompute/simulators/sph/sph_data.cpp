@@ -182,15 +182,23 @@ DataSet& make_sph_data_set(DataSet& data_set, const FluidParameters& f) {
 }
 
 ObjectGroup& add_fluid_group(DataSet& data_set, std::string name) {
+    // A particle added later with the group's defaults (steering, thesis §6.6) is the particle
+    // add_particle makes: ρ0, m and h/2 from the parameters when the set has them.
+    const auto& p = data_set.parameters();
+    const auto parameter = [&p](const char* key, float fallback) {
+        return p.has(key) && p.get(key).type() == ElementType::Float ? p.as<float>(key) : fallback;
+    };
     auto& fluid = data_set.add_group(std::move(name), ObjectType::SphParticle);
     fluid.add_attribute("position", ElementType::Float3, Float3{}, kSimViz);
     fluid.add_attribute("position_low", ElementType::Float3, Float3{}, kSim);
     fluid.add_attribute("velocity", ElementType::Float3, Float3{}, kSimViz);
     fluid.add_attribute("force", ElementType::Float3, Float3{}, kSim);
-    fluid.add_attribute("density", ElementType::Float, 0.f, kSimViz);
+    fluid.add_attribute("density", ElementType::Float, parameter("rest_density", 0.f), kSimViz);
     fluid.add_attribute("pressure", ElementType::Float, 0.f, kSimViz);
-    fluid.add_attribute("mass", ElementType::Float, 1.f, kSim);
-    fluid.add_attribute("radius", ElementType::Float, 0.5f, kSimViz);
+    fluid.add_attribute("mass", ElementType::Float, parameter("particle_mass", 1.f), kSim);
+    fluid.add_attribute("radius", ElementType::Float, 0.5f * parameter("smoothing_length", 1.f),
+                        kSimViz);
+    dem::add_selection_attribute(fluid);
     fluid.share_mutex({"position", "position_low"});
     return fluid;
 }

@@ -146,16 +146,30 @@ void SphSimulator::upload_parameters() {
     context().buffers().write(parameters_, 0, &b.parameters, sizeof(b.parameters));
 }
 
-// A new smoothing length: the broad phase searches with R = h/2, so every radius follows.
+// Every particle has the radius h/2 (the broad phase searches with R = h/2) and the mass m of the
+// parameters (the kernels use m, the integrator the attribute): after a command changed h or
+// m, or added particles, or set a particle's mass or radius (steering, thesis §6.5, §6.6), the
+// attributes follow the parameters again. One pass over the particles per batch of commands.
 void SphSimulator::prepare_upload() {
     auto& set = data_sets().active();
     const float half_h = 0.5f * set.parameters().as<float>("smoothing_length");
-    if (half_h == bound_->settings.max_radius)
-        return;
-    auto& radius = set.group(options_.fluid).attribute("radius");
-    for (std::size_t i = 0; i < radius.size(); ++i)
-        radius.set(i, half_h);
-    request_rebind();
+    const float m = set.parameters().as<float>("particle_mass");
+    auto& fluid = set.group(options_.fluid);
+    auto radius = fluid.attribute("radius").values<float>();
+    auto mass = fluid.attribute("mass").values<float>();
+    bool radius_changed = false, mass_changed = false;
+    for (std::size_t i = 0; i < radius.size(); ++i) {
+        radius_changed = radius_changed || radius[i] != half_h;
+        mass_changed = mass_changed || mass[i] != m;
+        radius[i] = half_h;
+        mass[i] = m;
+    }
+    if (mass_changed)
+        fluid.attribute("mass").mark_all_dirty();
+    if (radius_changed)
+        fluid.attribute("radius").mark_all_dirty();
+    if (radius_changed || half_h != bound_->settings.max_radius)
+        request_rebind();
 }
 
 void SphSimulator::upload_dirty() {

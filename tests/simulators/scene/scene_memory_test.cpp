@@ -22,15 +22,16 @@ TEST(ParticleCost, IsTheSumOfTheGroupsAttributes) {
     dem::make_dem_data_set(data_set, {});
     const ParticleCost cost = particle_cost(data_set.group(dem::kSpheres));
     // position, position_low, velocity, angular_velocity, orientation, force, torque (7 × 16 B:
-    // Float3 is 16 bytes like cl_float3) and radius, mass, material, max_overlap (4 × 4 B).
-    EXPECT_EQ(cost.attribute_bytes, 7u * 16u + 4u * 4u);
+    // Float3 is 16 bytes like cl_float3) and radius, mass, material, max_overlap, selected (5 ×
+    // 4 B; selected has a visualization buffer, the others a simulation buffer).
+    EXPECT_EQ(cost.attribute_bytes, 7u * 16u + 5u * 4u);
     EXPECT_EQ(cost.device_bytes, cost.attribute_bytes);  // every one has a device buffer
     EXPECT_EQ(cost.largest_device_attribute, 16u);
 
     DataSet fluid("f");
-    // position, position_low, velocity, force (4 × 16 B), density, pressure, mass, radius (4 × 4
-    // B).
-    EXPECT_EQ(particle_cost(sph::add_fluid_group(fluid)).attribute_bytes, 4u * 16u + 4u * 4u);
+    // position, position_low, velocity, force (4 × 16 B), density, pressure, mass, radius,
+    // selected (5 × 4 B).
+    EXPECT_EQ(particle_cost(sph::add_fluid_group(fluid)).attribute_bytes, 4u * 16u + 5u * 4u);
 }
 
 TEST(MemoryEstimate, CountsTheAttributesThriceTheLoaderAndTheBroadPhase) {

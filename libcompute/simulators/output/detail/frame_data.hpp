@@ -14,6 +14,7 @@
 
 #include "libcompute/runtime/data/data_set.hpp"
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/dem/dem_data.hpp"
 
 namespace viper::output::detail {
 
@@ -129,11 +130,14 @@ inline Box frame_box(const DataSet& data_set, const ObjectGroup& spheres,
     return box;
 }
 
-// Attributes written as per-sphere data: every base attribute but the position pair.
+// Attributes written as per-sphere data: every base attribute but the position pair and the
+// steering selection (a state of the user's session, not of the physics: frames stay as they
+// were before steering existed).
 inline std::vector<const Attribute*> data_attributes(const ObjectGroup& spheres) {
     std::vector<const Attribute*> result;
     for (const Attribute& attribute : spheres.attributes()) {
-        if (attribute.name() != "position" && attribute.name() != "position_low") {
+        if (attribute.name() != "position" && attribute.name() != "position_low" &&
+            attribute.name() != dem::kSelected) {
             result.push_back(&attribute);
         }
     }
