@@ -3,6 +3,7 @@
 #include "libcompute/steering/operations.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iterator>
@@ -73,11 +74,6 @@ std::vector<TypeGroups> by_type(const std::vector<ObjectGroup*>& groups) {
 std::vector<TypeGroups> resolve_type(const std::vector<ObjectGroup*>& groups, std::string_view name,
                                      std::string_view what) {
     auto types = by_type(groups);
-    if (name.empty()) {
-        if (types.empty())
-            throw Error(std::string(what) + ": the data set has no objects of a type that can");
-        return types;
-    }
     const auto lower = [](std::string_view s) {
         std::string out(s);
         for (char& c : out)
@@ -85,6 +81,11 @@ std::vector<TypeGroups> resolve_type(const std::vector<ObjectGroup*>& groups, st
         return out;
     };
     const std::string word = lower(name);
+    if (word.empty() || word == "objects" || word == "object") {  // §6.1: "select all objects"
+        if (types.empty())
+            throw Error(std::string(what) + ": no object type of this data set supports it");
+        return types;
+    }
     std::vector<std::string> valid;
     for (TypeGroups& t : types) {
         if (word == to_string(t.type) || word == plural(t.type))
@@ -131,7 +132,8 @@ std::vector<std::unique_lock<std::recursive_mutex>> lock_all(const ObjectGroup& 
 
 Value modifier_value(const Modify& modify, ElementType type, std::string_view name) {
     const auto& m = modify.modifier;
-    const std::string where = "'" + std::string(name) + "'";
+    std::string where = "'";  // (not "'" + name: GCC 12 -O3 warns -Wrestrict on that)
+    where.append(name).append("'");
     if (m.empty())
         throw Error(std::string(to_string(modify.op)) + " " + where + ": no number given");
     for (double v : m)

@@ -10,6 +10,37 @@
 // (kSelectionAttribute; 0 or 1), which the viewer's halo shows. Attribute and material
 // modifications act on the selected objects only; material changes split materials shared with
 // unselected objects first (§6.5).
+//
+// What each command does (the .cpp files say why):
+//   Select      the selection becomes exactly the chosen objects, in every group (a new select
+//               replaces the old one). `type`: an object type ("sphere"; its plural and a group's
+//               name work too); empty: every type with a selection. The filter takes part only
+//               where it applies (groups with the attribute, or with a "material" index when it
+//               names a material attribute). `count` n: the first n matching in group order;
+//               with an empty type n is spread over the types in the order of their first group
+//               (n / k each, the remainder to the first types, a type with too few matching
+//               passes its share on); `random`: n drawn without replacement (std::mt19937_64
+//               seeded with Select::seed, so replays agree). Values compare as §6.1 says (scalars
+//               cast, vectors by magnitude unless a component is named); float values compare in
+//               float with the number rounded to float once, so "radius equal to 0.1" finds the
+//               radii set to 0.1 (selection.cpp).
+//   Modify      Parameter: parameters().apply (a full vector for Assign with n numbers); Error if
+//               the result is not finite. Attribute: the selected objects of every group that has
+//               the attribute (§6.5 listing). MaterialAttribute: §6.5's split; a new "density"
+//               scales the mass of the objects of that material (m = volume · ρ). "no objects
+//               selected" is an Error, so nothing applies.
+//   Print       a parameter; an attribute's mean over the selection; a material attribute's mean
+//               over the selected objects (one value per object).
+//   SummarizeMaterials  fuses materials equal in every attribute, drops unused ones (a group's
+//               default "material" counts as used), keeps the order and remaps every "material".
+//   AddObjects  spheres and SPH particles (groups with "position" and "radius"): a random centre
+//               in [domain_min + r, domain_max − r] (unbounded axes: the box of the existing
+//               objects), free of every bounding sphere or, after max_tries, the least
+//               intersecting try; the group's defaults otherwise, a sphere's mass 4/3 π r³ ρ of
+//               its default material; `count` spread over the types as for Select.
+//   RemoveSelected  every selected object of every group; holes filled from the end.
+//   Gravity     Disable keeps "gravity" in the state and sets it to 0, Enable restores it (Error
+//               when not disabled / disabled already); Freeze and Unfreeze are the viewer's.
 #pragma once
 
 #include <optional>

@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <mutex>
 #include <random>
 
 #include "libcompute/runtime/data/names.hpp"
@@ -91,28 +93,18 @@ C load(const std::byte* p) {
     return value;
 }
 
-// The typed scan: `emit(i)` for every i in [0, n) whose value compares true. Float values
-// compare in float, integers in double (see the file comment).
-template <class Emit>
-void scan(const ScalarSource& s, std::size_t n, Comparison comparison, double value, Emit emit) {
-    const auto compare = [comparison](auto x, auto v) {
-        switch (comparison) {
-            case Comparison::Smaller:
-                return x < v;
-            case Comparison::Larger:
-                return x > v;
-            case Comparison::Equal:
-                return x == v;
-        }
-        return false;
-    };
+// The typed scan: out[i] = 1 where the value of object i compares true, else 0. Float values
+// compare in float, integers in double (see the file comment). One loop per type and
+// comparison, without branches in the body, so that a million objects take a few milliseconds.
+template <class Compare>
+void scan_with(const ScalarSource& s, std::size_t n, double value, Compare compare,
+               std::uint32_t* out) {
     const std::byte* p = s.bytes + s.offset;
     if (s.component_type == ElementType::Float) {
         const float v = static_cast<float>(value);
         if (s.count == 1) {
             for (std::size_t i = 0; i < n; ++i)
-                if (compare(load<float>(p + i * s.stride), v))
-                    emit(i);
+                out[i] = compare(load<float>(p + i * s.stride), v) ? 1u : 0u;
         } else {
             for (std::size_t i = 0; i < n; ++i) {
                 const std::byte* e = p + i * s.stride;
@@ -121,18 +113,27 @@ void scan(const ScalarSource& s, std::size_t n, Comparison comparison, double va
                     const double c = load<float>(e + 4 * k);
                     squares += c * c;
                 }
-                if (compare(static_cast<float>(std::sqrt(squares)), v))
-                    emit(i);
+                out[i] = compare(static_cast<float>(std::sqrt(squares)), v) ? 1u : 0u;
             }
         }
     } else if (s.component_type == ElementType::Int) {
         for (std::size_t i = 0; i < n; ++i)
-            if (compare(static_cast<double>(load<std::int32_t>(p + i * s.stride)), value))
-                emit(i);
+            out[i] = compare(static_cast<double>(load<std::int32_t>(p + i * s.stride)), value);
     } else {
         for (std::size_t i = 0; i < n; ++i)
-            if (compare(static_cast<double>(load<std::uint32_t>(p + i * s.stride)), value))
-                emit(i);
+            out[i] = compare(static_cast<double>(load<std::uint32_t>(p + i * s.stride)), value);
+    }
+}
+
+void scan(const ScalarSource& s, std::size_t n, Comparison comparison, double value,
+          std::uint32_t* out) {
+    switch (comparison) {
+        case Comparison::Smaller:
+            return scan_with(s, n, value, std::less<>{}, out);
+        case Comparison::Larger:
+            return scan_with(s, n, value, std::greater<>{}, out);
+        case Comparison::Equal:
+            return scan_with(s, n, value, std::equal_to<>{}, out);
     }
 }
 
@@ -154,8 +155,7 @@ class GroupFilter {
             // One comparison per material, then a look-up per object.
             const std::size_t materials = set.materials().size();
             material_match_.assign(materials, 0);
-            scan(source_, materials, filter_->comparison, filter_->value,
-                 [this](std::size_t m) { material_match_[m] = 1; });
+            scan(source_, materials, filter_->comparison, filter_->value, material_match_.data());
             const auto ids = material_->values<std::uint32_t>();
             for (std::size_t i = 0; i < ids.size(); ++i)
                 if (ids[i] >= materials)
@@ -168,20 +168,17 @@ class GroupFilter {
         }
     }
 
-    // Appends the matching indices to `out`.
-    void matching(std::vector<std::size_t>& out) const {
+    // out[i] = 1 for the objects that pass, 0 for the others (out: group size elements).
+    void mask(std::uint32_t* out) const {
         const std::size_t n = group_.size();
         if (!filter_) {
-            for (std::size_t i = 0; i < n; ++i)
-                out.push_back(i);
+            std::fill(out, out + n, 1u);
         } else if (material_ != nullptr) {
             const auto ids = material_->values<std::uint32_t>();
             for (std::size_t i = 0; i < n; ++i)
-                if (material_match_[ids[i]])
-                    out.push_back(i);
+                out[i] = material_match_[ids[i]];
         } else {
-            scan(source_, n, filter_->comparison, filter_->value,
-                 [&out](std::size_t i) { out.push_back(i); });
+            scan(source_, n, filter_->comparison, filter_->value, out);
         }
     }
 
@@ -190,7 +187,7 @@ class GroupFilter {
     const std::optional<Filter>& filter_;
     ScalarSource source_;
     const Attribute* material_ = nullptr;
-    std::vector<std::uint8_t> material_match_;
+    std::vector<std::uint32_t> material_match_;
 };
 
 // Whether `group` can be filtered by `filter` (it has the attribute, or a material index and
@@ -269,69 +266,79 @@ Applied select(DataSet& set, const Select& command) {
         types = std::move(usable);
     }
 
-    // The matching objects of each type, in group order (filters checked before any write).
-    struct Matches {
-        std::vector<std::pair<ObjectGroup*, std::size_t>> objects;
-        std::size_t total = 0;  // objects of the type
-    };
-    std::vector<Matches> matches(types.size());
-    for (std::size_t t = 0; t < types.size(); ++t) {
-        for (ObjectGroup* group : types[t].groups) {
-            const GroupFilter filter(set, *group, command.filter);
-            std::vector<std::size_t> indices;
-            filter.matching(indices);
-            matches[t].total += group->size();
-            matches[t].objects.reserve(matches[t].objects.size() + indices.size());
-            for (std::size_t i : indices)
-                matches[t].objects.emplace_back(group, i);
-        }
-    }
-
-    // How many of each type: all, or `count` spread over the types (select.hpp: the first ones
-    // get the remainder, a type with too few matching passes its share on).
-    std::vector<std::uint64_t> capacity;
-    for (const Matches& m : matches)
-        capacity.push_back(m.objects.size());
-    const std::vector<std::uint64_t> chosen =
-        command.count ? spread(*command.count, capacity) : capacity;
-
-    std::mt19937_64 engine(command.seed);
-    std::vector<std::vector<std::size_t>> selected(all.size());
-    const auto slot = [&all](const ObjectGroup* g) {
-        return static_cast<std::size_t>(std::find(all.begin(), all.end(), g) - all.begin());
-    };
-    for (std::size_t t = 0; t < types.size(); ++t) {
-        auto& objects = matches[t].objects;
-        const std::size_t n = static_cast<std::size_t>(chosen[t]);
-        if (command.random && n < objects.size()) {
-            // A partial Fisher–Yates shuffle: n draws without replacement.
-            for (std::size_t i = 0; i < n; ++i)
-                std::swap(objects[i], objects[i + uniform_below(engine, objects.size() - i)]);
-        }
-        for (std::size_t i = 0; i < n; ++i)
-            selected[slot(objects[i].first)].push_back(objects[i].second);
-    }
+    // Every filter is built (and so checked) before anything changes.
+    std::vector<std::vector<GroupFilter>> filters(types.size());
+    for (std::size_t t = 0; t < types.size(); ++t)
+        for (ObjectGroup* group : types[t].groups)
+            filters[t].emplace_back(set, *group, command.filter);
 
     // A selection replaces the previous one in every group (thesis §6.1: the selection is the
-    // subset the next operations act on).
-    for (std::size_t g = 0; g < all.size(); ++g) {
-        Attribute& attribute = all[g]->attribute(kSelectionAttribute);
-        const auto lock = attribute.lock();
+    // subset the next operations act on). The groups of the chosen types get the filter's mask
+    // first, then lose what is beyond their share.
+    std::vector<std::unique_lock<std::recursive_mutex>> locks;
+    for (ObjectGroup* group : all) {
+        Attribute& attribute = group->attribute(kSelectionAttribute);
+        locks.push_back(attribute.lock());
         auto values = attribute.values<std::uint32_t>();
         std::fill(values.begin(), values.end(), 0u);
-        for (std::size_t i : selected[g])
-            values[i] = 1u;
         attribute.mark_all_dirty();
+    }
+    const auto selection = [](ObjectGroup* g) {
+        return g->attribute(kSelectionAttribute).values<std::uint32_t>();
+    };
+    std::vector<std::uint64_t> matching(types.size(), 0), total(types.size(), 0);
+    for (std::size_t t = 0; t < types.size(); ++t) {
+        for (std::size_t k = 0; k < types[t].groups.size(); ++k) {
+            auto values = selection(types[t].groups[k]);
+            filters[t][k].mask(values.data());
+            matching[t] += static_cast<std::uint64_t>(std::count(values.begin(), values.end(), 1u));
+            total[t] += values.size();
+        }
+    }
+
+    // How many of each type: all, or `count` spread over the types (operations.hpp: the first
+    // ones get the remainder, a type with too few matching passes its share on).
+    const std::vector<std::uint64_t> chosen =
+        command.count ? spread(*command.count, matching) : matching;
+    std::mt19937_64 engine(command.seed);
+    for (std::size_t t = 0; t < types.size(); ++t) {
+        if (chosen[t] == matching[t])
+            continue;
+        if (!command.random) {
+            // The first chosen[t] matching, in group order.
+            std::uint64_t kept = 0;
+            for (ObjectGroup* group : types[t].groups)
+                for (std::uint32_t& v : selection(group))
+                    if (v != 0 && kept++ >= chosen[t])
+                        v = 0;
+            continue;
+        }
+        // chosen[t] drawn without replacement from the matching ones in group order: a partial
+        // Fisher–Yates shuffle of their positions (group k, index i) packed as k << 32 | i.
+        std::vector<std::uint64_t> objects;
+        objects.reserve(static_cast<std::size_t>(matching[t]));
+        for (std::size_t k = 0; k < types[t].groups.size(); ++k) {
+            auto values = selection(types[t].groups[k]);
+            for (std::size_t i = 0; i < values.size(); ++i)
+                if (values[i] != 0) {
+                    objects.push_back(std::uint64_t{k} << 32 | i);
+                    values[i] = 0;
+                }
+        }
+        for (std::size_t i = 0; i < chosen[t]; ++i) {
+            std::swap(objects[i], objects[i + uniform_below(engine, objects.size() - i)]);
+            selection(types[t].groups[objects[i] >> 32])[objects[i] & 0xFFFFFFFFu] = 1u;
+        }
     }
 
     Applied applied;
     applied.reply = "selected ";
     for (std::size_t t = 0; t < types.size(); ++t) {
         applied.reply += (t == 0 ? "" : ", ") + std::to_string(chosen[t]) + " of " +
-                         plural(types[t].type, matches[t].total);
+                         plural(types[t].type, static_cast<std::size_t>(total[t]));
         if (command.filter)
-            applied.reply += " (" + std::to_string(matches[t].objects.size()) + " with " +
-                             filter_text(*command.filter) + ")";
+            applied.reply +=
+                " (" + std::to_string(matching[t]) + " with " + filter_text(*command.filter) + ")";
     }
     return applied;
 }

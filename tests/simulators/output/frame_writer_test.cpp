@@ -544,10 +544,11 @@ TEST(Csv, HeaderRowThenOneRowPerSphere) {
     const auto lines = test::split(read_text(path), '\n');
     ASSERT_EQ(lines.size(), 4u);
     // id, the centre, then every other attribute in the group's order (scenes and simulators
-    // may add attributes; each becomes columns).
+    // may add attributes; each becomes columns) but the steering selection.
     std::string expected = "id,x,y,z";
     for (const Attribute& attribute : spheres.attributes()) {
-        if (attribute.name() == "position" || attribute.name() == "position_low") {
+        if (attribute.name() == "position" || attribute.name() == "position_low" ||
+            attribute.name() == dem::kSelected) {
             continue;
         }
         const std::size_t n = component_count(attribute.type());

@@ -59,7 +59,7 @@ TEST(MemoryEstimate, OfALoadedSceneIsItsParticlesAndWalls) {
     const std::uint64_t walls = set.group(dem::kWalls).size();      // 6
     ASSERT_EQ(spheres, 64u);
     const std::uint64_t wall_bytes = particle_cost(set.group(dem::kWalls)).attribute_bytes;
-    EXPECT_EQ(e.host_bytes, 3 * (spheres * (7 * 16 + 4 * 4) + walls * wall_bytes));
+    EXPECT_EQ(e.host_bytes, 3 * (spheres * (7 * 16 + 5 * 4) + walls * wall_bytes));
 }
 
 TEST(MemoryLimits, MessagesNameTheEstimateAndTheLimit) {
