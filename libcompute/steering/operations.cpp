@@ -235,13 +235,10 @@ Op effective_op(const Modify& modify, ElementType type) {
 bool finite_after(const Attribute& attribute, Op op, const Value& modifier) {
     Attribute copy = attribute.deep_copy();
     copy.apply(op, modifier, 0, 1);
-    const std::size_t n = component_count(copy.type());
-    for (std::size_t c = 0; c < n; ++c) {
-        const Attribute component = n == 1 ? copy.deep_copy() : copy.view(c);
-        if (!std::isfinite(component.to_scalar(0)))
-            return false;
-    }
-    return true;
+    std::vector<double> components;
+    add_components(copy, 0, components);
+    return std::all_of(components.begin(), components.end(),
+                       [](double c) { return std::isfinite(c); });
 }
 
 void apply_modifier(Attribute& attribute, const Modify& modify, const Value& modifier,

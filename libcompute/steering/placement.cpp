@@ -18,6 +18,7 @@
 #include <optional>
 #include <random>
 #include <unordered_map>
+#include <utility>
 
 #include "libcompute/runtime/data/names.hpp"
 #include "libcompute/runtime/error.hpp"
@@ -131,7 +132,7 @@ Region region(const DataSet& set, const std::vector<Ball>& balls) {
 // (and nothing else) in a hash map, large balls in a list.
 class Grid {
   public:
-    Grid(const std::vector<Ball>& balls, double new_radius) : balls_(balls) {
+    Grid(std::vector<Ball> balls, double new_radius) : balls_(std::move(balls)) {
         double small_max = new_radius;
         for (const Ball& b : balls_)
             if (b.radius <= 4 * new_radius)
@@ -271,9 +272,7 @@ Applied add_objects(DataSet& set, const AddObjects& add) {
     float largest = 0;
     for (const Plan& p : plans)
         largest = std::max(largest, p.radius);
-    Grid grid(balls, largest);
-    balls.clear();
-    balls.shrink_to_fit();
+    Grid grid(std::move(balls), largest);
 
     std::mt19937_64 engine(add.seed);
     const std::uint32_t tries = std::max<std::uint32_t>(add.max_tries, 1);

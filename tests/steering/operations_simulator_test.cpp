@@ -149,6 +149,33 @@ TEST_P(EveryDemProgram, ASplitMaterialChangesOnlyTheSelectedSpheresContacts) {
     EXPECT_NEAR(stiff[0].y / plain[0].y, std::sqrt(1.6f), 0.1);
 }
 
+// Growing radii: the broad phase's cells and skin follow the largest radius, so spheres that
+// touch only with their new radii find each other and repel.
+TEST_P(EveryDemProgram, GrownRadiiMakeNewContacts) {
+    DataSets sets;
+    dem::StepParameters p;
+    p.gravity = {0, 0, 0};
+    p.dt = 1e-4;
+    auto& set = dem::make_dem_data_set(sets.add("grow"), p);
+    dem::add_material(set, {.density = 1000.f, .stiffness = 1e5f});
+    dem::add_sphere(set, dem::Sphere{.position = {0, 0, 0}, .radius = 0.1});
+    dem::add_sphere(set, dem::Sphere{.position = {0.9, 0, 0}, .radius = 0.1});
+    dem::DemSimulator simulator(viper::testing::test_context(), std::move(sets),
+                                program(GetParam()));
+    OperationState state;
+    simulator.run_iterations(2);
+    steer(simulator, Select{.type = "sphere"}, state);
+    EXPECT_EQ(steer(simulator, Modify{Target::Attribute, "radius", Op::Assign, {0.5}}, state),
+              "assign radius of 2 spheres");
+    simulator.run_iterations(10);
+    simulator.copy_to_host();
+    const auto& v = simulator.data_sets().active().group(dem::kSpheres).attribute("velocity");
+    // Overlap 0.1: F = k ξ = 1e4 N on m = 4/3 π 0.1³ 1000 = 4.19 kg (the mass stays), 2400 m/s²:
+    // after 10 steps of 0.1 ms |v| ~ 2 m/s, apart along x (0.1 m/s: contact found at all).
+    EXPECT_LT(v.at<Float3>(0).x, -0.1f);
+    EXPECT_GT(v.at<Float3>(1).x, 0.1f);
+}
+
 TEST_P(EveryDemProgram, RemovedSpheresAreGoneAddedOnesFlyAndTheRunGoesOn) {
     const auto run = [&] {
         auto sets = free_flight();

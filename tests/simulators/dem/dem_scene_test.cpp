@@ -283,8 +283,8 @@ TEST(DemSceneMemory, ALatticeTooLargeForMemoryIsRefusedBeforeAllocating) {
 }
 
 TEST(DemSceneMemory, TheDataSetsLoadedBeforeCount) {
-    // Data set "a": 10³ spheres, about 636 kB while loading (kept: 3 × 128 B each, 384 kB, and
-    // its walls). Its copy "b" adds one sphere: 1001 × 636 B plus a's 384 kB pass 1 MB.
+    // Data set "a": 10³ spheres, about 648 kB while loading (kept: 3 × 132 B each, 396 kB, and
+    // its walls). Its copy "b" adds one sphere: 1001 × 648 B plus a's 396 kB pass 1 MB.
     const std::string json = R"({ "version": 1, "datasets": [
         { "name": "a", "materials": [ { "name": "glass", "density": 2500, "stiffness": 1e5 } ],
           "domain": { "min": [0, 0, 0], "max": [10, 11, 10] },
@@ -296,7 +296,7 @@ TEST(DemSceneMemory, TheDataSetsLoadedBeforeCount) {
         [&] { parse_scene(json, "s.json", {.progress = {}, .host_memory_limit = 1'000'000}); },
         testing::ThrowsMessage<InputError>(testing::MatchesRegex(
             "s\\.json: datasets\\[1\\]\\.groups\\[0\\]\\.generator\\.spheres: 1 sphere \\(and "
-            "the 1000 placed before\\) \\(with 38[0-9] kB for the data sets before\\) need "
+            "the 1000 placed before\\) \\(with 39[0-9] kB for the data sets before\\) need "
             "about 1\\.0[0-9] MB of host memory, more than the 1 MB of the memory limit .*")));
     // Alone, a fits.
     EXPECT_NO_THROW(parse_scene(json.substr(0, json.find(",\n        { \"name\": \"b\"")) + " ] }",

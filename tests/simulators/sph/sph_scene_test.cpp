@@ -89,12 +89,13 @@ TEST(SphScene, MistakesNameTheFileThePathAndTheReason) {
 TEST(SphScene, ParticleCountsAreCheckedAgainstMemoryBeforeGenerating) {
     const std::string head = R"({"version": 1, "simulator": "sph", )";
     // 1e4 × 2e4 × 3e3 = 6e11 particles from the dam break's default column: refused at once.
+    // 252 bytes per particle: 3 × the 84 bytes of the fluid group's attributes (sph_data.hpp).
     EXPECT_THAT(
         error_of(head + R"("sph": {"generator": "dam_break", "spacing": 1e-5}})"),
         testing::MatchesRegex(
             "s\\.json: sph\\.spacing: spacing 1e-05 gives about 6e\\+11 particles, which "
             "need about [0-9.]+ [kMGTP]B of host memory, more than the [0-9.]+ [kMGT]B "
-            "of physical memory \\(about 240 bytes per particle\\); at most about [0-9.e+]+ "
+            "of physical memory \\(about 252 bytes per particle\\); at most about [0-9.e+]+ "
             "fit"));
     // A height the user set is blamed, not the spacing the user never gave.
     EXPECT_THAT(error_of(head + R"("sph": {"generator": "hydrostatic_column", "height": 1e39}})"),
@@ -113,9 +114,9 @@ TEST(SphScene, ParticleCountsAreCheckedAgainstMemoryBeforeGenerating) {
         },
         testing::ThrowsMessage<Error>(
             "s.json: sph: the generator's defaults give about 20200 particles, which need about "
-            "4.85 MB of host memory, "
-            "more than the 1 MB of the memory limit (LoadOptions::host_memory_limit) (about 240 "
-            "bytes per particle); at most about 4166 fit"));
+            "5.09 MB of host memory, "
+            "more than the 1 MB of the memory limit (LoadOptions::host_memory_limit) (about 252 "
+            "bytes per particle); at most about 3968 fit"));
 }
 
 TEST(SphScene, ADerivedParameterAFloatCannotHoldIsBlamedOnTheSpacing) {
