@@ -438,8 +438,29 @@ Applied gravity(DataSet& set, const Gravity& command, OperationState& state) {
     return applied;
 }
 
+// Where remove_objects(indices) moves each object of a group of `size`: it removes in
+// descending order, the last object filling each hole. kGone for the removed ones.
+constexpr std::size_t kGone = static_cast<std::size_t>(-1);
+std::vector<std::size_t> new_indices(std::size_t size, std::vector<std::size_t> removed) {
+    std::vector<std::size_t> at(size);  // at[position] = the old index now there
+    for (std::size_t i = 0; i < size; ++i)
+        at[i] = i;
+    std::sort(removed.rbegin(), removed.rend());
+    for (std::size_t r : removed) {
+        at[r] = at.back();
+        at.pop_back();
+    }
+    std::vector<std::size_t> moved(size, kGone);
+    for (std::size_t p = 0; p < at.size(); ++p)
+        moved[at[p]] = p;
+    return moved;
+}
+
 // §6.6: holes filled from the end (ObjectGroup::remove_objects), so the moved objects' indices
-// change; the caller binds the resized groups again.
+// change; the caller binds the resized groups again. References by index follow: "material"
+// points into the material group (untouched here); LabSphere's sphere attribute "captured"
+// (k + 1: captured by sink k, docs/labsphere.md) follows the sinks, and a sphere whose sink is
+// removed is free again.
 Applied remove_selected(DataSet& set) {
     std::vector<std::pair<ObjectGroup*, std::vector<std::size_t>>> removals;
     for (ObjectGroup* group : selectable_groups(set))
@@ -450,10 +471,27 @@ Applied remove_selected(DataSet& set) {
     Applied applied;
     std::vector<std::string> parts;
     for (auto& [group, indices] : removals) {
-        const auto locks = lock_all(*group);
-        parts.push_back(plural(group->type(), indices.size()));
-        group->remove_objects(indices);
+        const auto moved = group->type() == ObjectType::Sink ? new_indices(group->size(), indices)
+                                                             : std::vector<std::size_t>{};
+        {
+            const auto locks = lock_all(*group);
+            parts.push_back(plural(group->type(), indices.size()));
+            group->remove_objects(indices);
+        }
         applied.resized_groups.push_back(group->name());
+        if (moved.empty())
+            continue;
+        for (ObjectGroup& other : set.groups()) {
+            if (!other.has_attribute("captured") || other.attribute("captured").is_view() ||
+                other.attribute("captured").type() != ElementType::UInt)
+                continue;
+            Attribute& captured = other.attribute("captured");
+            const auto lock = captured.lock();
+            for (std::uint32_t& c : captured.values<std::uint32_t>())
+                if (c > 0 && c - 1 < moved.size())
+                    c = moved[c - 1] == kGone ? 0u : static_cast<std::uint32_t>(moved[c - 1] + 1);
+            captured.mark_all_dirty();
+        }
     }
     applied.reply = "removed " + join_names(parts);
     return applied;

@@ -30,6 +30,7 @@ namespace {
 
 // The most objects one command adds (a mistyped count must not exhaust the memory).
 constexpr std::uint64_t kMaxAdd = 10'000'000;
+constexpr std::uint64_t kMaxTries = 1'000'000'000;
 // A domain bound beyond this is "unbounded" (the DEM's default is ±1e30).
 constexpr double kUnbounded = 1e29;
 
@@ -229,6 +230,12 @@ Applied add_objects(DataSet& set, const AddObjects& add) {
     if (add.count > kMaxAdd)
         throw Error("add: at most " + std::to_string(kMaxAdd) + " objects at once (asked for " +
                     std::to_string(add.count) + ")");
+    // A hostile count × max_tries must not keep the simulator thread busy for hours (each try
+    // tests the ~27 cells around it): at most 1e9 tries per command.
+    if (std::max<std::uint64_t>(add.max_tries, 1) > kMaxTries / add.count)
+        throw Error("add: " + std::to_string(add.count) + " objects × " +
+                    std::to_string(add.max_tries) + " tries are more than the " +
+                    std::to_string(kMaxTries) + " tries one command may take");
     std::vector<ObjectGroup*> addable;
     for (ObjectGroup& g : set.groups())
         if (can_add(g) && std::none_of(addable.begin(), addable.end(),

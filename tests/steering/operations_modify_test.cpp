@@ -11,6 +11,7 @@
 #include <set>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/labsphere/labsphere_data.hpp"
 #include "libcompute/steering/operations.hpp"
 #include "operations_support.hpp"
 
@@ -386,6 +387,27 @@ TEST(RemoveSelected, RemovesExactlyTheSelectedAndFillsHolesFromTheEnd) {
             expected.insert(int(i));
     EXPECT_EQ(left, expected);
     EXPECT_TRUE(selected(spheres).empty());  // what moved was unselected
+}
+
+// LabSphere's spheres name the sink that captured them (k + 1): removing sinks moves the last
+// ones into the holes, and the spheres follow; those of a removed sink are free again.
+TEST(RemoveSelected, CapturedSpheresFollowTheirSinks) {
+    DataSets sets;
+    auto& set = random_dem(sets, 4, 12);
+    for (int k = 0; k < 3; ++k)
+        labsphere::add_sink(set, {{10.0 * (k + 1), 10, 10}, 1, 1, 2});
+    auto& captured = set.group(dem::kSpheres).attribute(labsphere::kCaptured);
+    const std::uint32_t before[] = {0, 1, 2, 3};  // free, sink 0, sink 1, sink 2
+    for (std::size_t i = 0; i < 4; ++i)
+        captured.set(i, before[i]);
+    select_indices(set.group(labsphere::kSinks), {0});
+    EXPECT_EQ(apply(set, RemoveSelected{}).reply, "removed 1 sink");
+    // Sink 2 moved into the hole at 0; sink 1 stayed.
+    EXPECT_EQ(set.group(labsphere::kSinks).attribute("position").at<Float3>(0).x, 30.f);
+    const std::uint32_t after[] = {0, 0, 2, 1};
+    for (std::size_t i = 0; i < 4; ++i)
+        EXPECT_EQ(captured.at<std::uint32_t>(i), after[i]) << i;
+    EXPECT_NO_THROW(labsphere::validate_labsphere(set));
 }
 
 }  // namespace

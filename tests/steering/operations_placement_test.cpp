@@ -158,6 +158,8 @@ TEST(AddObjects, RefusesWhatCannotBeAddedAndChangesNothing) {
     fails(AddObjects{.type = "plane", .count = 1}, "no type 'plane' here (sphere)");
     fails(AddObjects{.type = "sphere", .count = 0}, "at least 1");
     fails(AddObjects{.type = "sphere", .count = 1'000'000'000}, "at most 10000000");
+    fails(AddObjects{.type = "sphere", .count = 1'000'000, .max_tries = 4'000'000'000u},
+          "1000000 objects × 4000000000 tries are more than the 1000000000 tries");
     DataSets unbounded;
     auto& empty = dem::make_dem_data_set(unbounded.add("open"), {});  // domain ±1e30, no spheres
     dem::add_material(empty, {});
