@@ -14,7 +14,9 @@
 #include <cstring>
 #include <functional>
 #include <mutex>
+#include <numeric>
 #include <random>
+#include <unordered_map>
 
 #include "libcompute/runtime/data/names.hpp"
 #include "libcompute/runtime/error.hpp"
@@ -304,31 +306,42 @@ Applied select(DataSet& set, const Select& command) {
     for (std::size_t t = 0; t < types.size(); ++t) {
         if (chosen[t] == matching[t])
             continue;
-        if (!command.random) {
-            // The first chosen[t] matching, in group order.
-            std::uint64_t kept = 0;
-            for (ObjectGroup* group : types[t].groups)
-                for (std::uint32_t& v : selection(group))
-                    if (v != 0 && kept++ >= chosen[t])
-                        v = 0;
-            continue;
-        }
-        // chosen[t] drawn without replacement from the matching ones in group order: a partial
-        // Fisher–Yates shuffle of their positions (group k, index i) packed as k << 32 | i.
-        std::vector<std::uint64_t> objects;
-        objects.reserve(static_cast<std::size_t>(matching[t]));
-        for (std::size_t k = 0; k < types[t].groups.size(); ++k) {
-            auto values = selection(types[t].groups[k]);
-            for (std::size_t i = 0; i < values.size(); ++i)
-                if (values[i] != 0) {
-                    objects.push_back(std::uint64_t{k} << 32 | i);
-                    values[i] = 0;
+        // Keep the matching objects of the type whose rank (their order among the matching ones,
+        // in group order) is in `ranks` (ascending, ending with a sentinel), clear the others:
+        // one pass over the masks without branches.
+        const auto keep_ranks = [&](const std::vector<std::uint64_t>& ranks) {
+            std::uint64_t rank = 0;
+            std::size_t next = 0;
+            for (ObjectGroup* group : types[t].groups) {
+                for (std::uint32_t& v : selection(group)) {
+                    const std::uint32_t keep = v & std::uint32_t{ranks[next] == rank};
+                    rank += v;
+                    next += keep;
+                    v = keep;
                 }
+            }
+        };
+        std::vector<std::uint64_t> ranks(static_cast<std::size_t>(chosen[t]));
+        if (!command.random) {
+            std::iota(ranks.begin(), ranks.end(), std::uint64_t{0});  // the first chosen[t]
+        } else {
+            // chosen[t] ranks drawn without replacement: a partial Fisher–Yates shuffle of
+            // 0 .. matching − 1, its swaps kept in a map (O(chosen), not O(matching) memory).
+            std::unordered_map<std::uint64_t, std::uint64_t> swapped;
+            const auto at = [&swapped](std::uint64_t k) {
+                const auto it = swapped.find(k);
+                return it == swapped.end() ? k : it->second;
+            };
+            for (std::uint64_t i = 0; i < chosen[t]; ++i) {
+                const std::uint64_t j = i + uniform_below(engine, matching[t] - i);
+                const std::uint64_t drawn = at(j);
+                swapped[j] = at(i);
+                ranks[static_cast<std::size_t>(i)] = drawn;
+            }
+            std::sort(ranks.begin(), ranks.end());
         }
-        for (std::size_t i = 0; i < chosen[t]; ++i) {
-            std::swap(objects[i], objects[i + uniform_below(engine, objects.size() - i)]);
-            selection(types[t].groups[objects[i] >> 32])[objects[i] & 0xFFFFFFFFu] = 1u;
-        }
+        ranks.push_back(UINT64_MAX);  // the sentinel: no rank reaches it
+        keep_ranks(ranks);
     }
 
     Applied applied;
