@@ -10,11 +10,6 @@
 // force placement.
 #include <benchmark/benchmark.h>
 
-// The commands are written with designated initializers naming only what a phrase sets; GCC 12
-// warns (-Wmissing-field-initializers) for every omitted member of class type even though each
-// has a default member initializer.
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-
 #include <cstdint>
 #include <random>
 

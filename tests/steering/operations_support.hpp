@@ -1,11 +1,6 @@
 // operations_support.hpp — data sets for the tests of the steering operations.
 #pragma once
 
-// The commands are written with designated initializers naming only what a phrase sets; GCC 12
-// warns (-Wmissing-field-initializers) for every omitted member of class type even though each
-// has a default member initializer.
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-
 #include <cstdint>
 #include <random>
 
