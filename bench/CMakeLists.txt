@@ -19,6 +19,10 @@ add_executable(steering_language_benchmark steering_language_benchmark.cpp)
 target_link_libraries(steering_language_benchmark PRIVATE viper::steering viper::simulators
                       benchmark::benchmark)
 viper_set_warnings(steering_language_benchmark)
+add_executable(steering_selection_benchmark steering_selection_benchmark.cpp)
+target_link_libraries(steering_selection_benchmark PRIVATE viper::steering viper::simulators
+                      benchmark::benchmark)
+viper_set_warnings(steering_selection_benchmark)
 if(VIPER_BUILD_VIEWER)
   # Needs an X display: run under xvfb-run (docs/benchmarks.md, "Viewer").
   add_executable(viewer_benchmark viewer_benchmark.cpp)
