@@ -137,9 +137,13 @@ void Session::submit(const Command& command) {
             "log " + describe(logged),
             [shared = shared_, logged](const Simulator& s) { shared->record(s.steps(), logged); }});
         simulator_.submit(std::move(*native));
-        if (std::holds_alternative<SwitchDataSet>(command)) {
+        if (std::holds_alternative<SwitchDataSet>(command) ||
+            std::holds_alternative<Reset>(command)) {
+            // A new state: the gravity a disable kept belongs to the old one, and a switched-to
+            // set may have other names.
             simulator_.submit(commands::Read{"vocabulary", [shared = shared_](const Simulator& s) {
                                                  Vocabulary words = vocabulary_of(s.data_sets());
+                                                 shared->state = {};
                                                  const std::lock_guard lock(shared->mutex);
                                                  shared->vocabulary = std::move(words);
                                              }});
