@@ -75,6 +75,17 @@ std::optional<viper::Command> lifecycle(const Command& command, const std::strin
 
 }  // namespace
 
+Applied apply_to_simulator(Simulator& simulator, const Command& command, OperationState& state) {
+    DataSet& data_set = simulator.data_sets().active();
+    Applied applied = apply_to_data(data_set, command, state);
+    for (const std::string& group : applied.resized_groups)
+        simulator.objects_changed(group == data_set.materials().name() ? data_set.materials()
+                                                                       : data_set.group(group));
+    for (const std::string& parameter : applied.changed_parameters)
+        simulator.parameter_changed(parameter);
+    return applied;
+}
+
 Session::Session(Simulator& simulator, CommandLog* log, std::uint64_t seed)
     : simulator_(simulator), shared_(std::make_shared<Shared>()) {
     shared_->log = log;
@@ -152,19 +163,13 @@ void Session::submit(const Command& command) {
     }
     if (is_front_end(command))
         return;
-    simulator_.submit(commands::Custom{
-        describe(command), [shared = shared_, command](Simulator& s) {
-            DataSet& data_set = s.data_sets().active();
-            const Applied applied = apply_to_data(data_set, command, shared->state);
-            shared->record(s.steps(), command);
-            for (const std::string& group : applied.resized_groups)
-                s.objects_changed(group == data_set.materials().name() ? data_set.materials()
-                                                                       : data_set.group(group));
-            for (const std::string& parameter : applied.changed_parameters)
-                s.parameter_changed(parameter);
-            if (!applied.reply.empty())
-                shared->reply(applied.reply);
-        }});
+    simulator_.submit(
+        commands::Custom{describe(command), [shared = shared_, command](Simulator& s) {
+                             const Applied applied = apply_to_simulator(s, command, shared->state);
+                             shared->record(s.steps(), command);
+                             if (!applied.reply.empty())
+                                 shared->reply(applied.reply);
+                         }});
 }
 
 Vocabulary Session::vocabulary() const {

@@ -30,6 +30,12 @@
 
 namespace viper::steering {
 
+// The simulation side of `command` on the simulator's active data set, from inside a command
+// (the simulator thread) or while no thread runs: apply_to_data, then the simulator is told
+// which groups and parameters changed (Simulator::objects_changed, parameter_changed). What a
+// Session runs for each operation; a remote rank receiving the command does the same.
+Applied apply_to_simulator(Simulator& simulator, const Command& command, OperationState& state);
+
 class Session {
   public:
     // The simulator must outlive the session. `log` (may be null) receives every applied

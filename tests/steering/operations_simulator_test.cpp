@@ -1,9 +1,8 @@
 // Specification: the steering operations reach the simulation. Each is submitted the way the
-// Session does it, as a commands::Custom running apply_to_data in the simulator thread and then
-// telling the simulator what changed; the DEM (every program), LabSphere and SPH simulators
-// then simulate the changed data: doubled velocities, a split material that changes only the
-// selected spheres' contacts, added and removed objects, gravity switched off, and repeat runs
-// that agree bit for bit.
+// Session does it, as a commands::Custom running apply_to_simulator in the simulator thread; the
+// DEM (every program), LabSphere and SPH simulators then simulate the changed data: doubled
+// velocities, a split material that changes only the selected spheres' contacts, added and removed
+// objects, gravity switched off, and repeat runs that agree bit for bit.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -17,6 +16,7 @@
 #include "libcompute/simulators/sph/sph_scenes.hpp"
 #include "libcompute/simulators/sph/sph_simulator.hpp"
 #include "libcompute/steering/operations.hpp"
+#include "libcompute/steering/session.hpp"
 #include "operations_support.hpp"
 #include "support/test_context.hpp"
 
@@ -31,13 +31,7 @@ std::string steer(Simulator& simulator, const Command& command, OperationState& 
     std::string reply;
     simulator.submit(commands::Custom{"steer", [&](Simulator& s) {
                                           try {
-                                              auto& set = s.data_sets().active();
-                                              const Applied a = apply_to_data(set, command, state);
-                                              for (const auto& g : a.resized_groups)
-                                                  s.objects_changed(set.group(g));
-                                              for (const auto& p : a.changed_parameters)
-                                                  s.parameter_changed(p);
-                                              reply = a.reply;
+                                              reply = apply_to_simulator(s, command, state).reply;
                                           } catch (const Error& e) {
                                               reply = std::string("error: ") + e.what();
                                           }
