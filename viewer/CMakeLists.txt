@@ -4,6 +4,7 @@ find_package(OpenGL REQUIRED)
 find_package(GLEW REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
@@ -24,8 +25,9 @@ add_library(viper_viewer STATIC ${viewer_sources} ${embedded})
 add_library(viper::viewer ALIAS viper_viewer)
 target_compile_features(viper_viewer PUBLIC cxx_std_20)
 target_include_directories(viper_viewer PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(viper_viewer PUBLIC viper::compute glm::glm
-                      PRIVATE GLEW::GLEW OpenGL::GL glfw PkgConfig::STB)
+target_link_libraries(viper_viewer PUBLIC viper::compute viper::steering glm::glm
+                      PRIVATE GLEW::GLEW OpenGL::GL glfw PkgConfig::STB
+                              nlohmann_json::nlohmann_json)
 target_compile_definitions(viper_viewer PUBLIC GLM_FORCE_CXX17)
 viper_set_warnings(viper_viewer)
 

@@ -68,6 +68,29 @@ void zoom(Camera& camera, float factor) {
     camera.far_plane = std::max(camera.far_plane, 4.f * camera.distance);
 }
 
+void turn(Camera& camera, const glm::vec3& axis, float angle) {
+    const float length = glm::length(axis);
+    if (!(length > 0.f) || !std::isfinite(angle) || !std::isfinite(length))
+        return;
+    const glm::vec3 k = axis / length;
+    const glm::vec3 v = camera_eye(camera) - camera.target;
+    // Rodrigues: v cos θ + (k × v) sin θ + k (k · v)(1 − cos θ).
+    const float c = std::cos(angle), s = std::sin(angle);
+    const glm::vec3 turned = v * c + glm::cross(k, v) * s + k * glm::dot(k, v) * (1.f - c);
+    const float distance = glm::length(turned);
+    if (!(distance > 0.f))
+        return;
+    camera.pitch =
+        std::clamp(std::asin(std::clamp(turned.y / distance, -1.f, 1.f)), -kMaxPitch, kMaxPitch);
+    camera.yaw = std::atan2(turned.x, turned.z);
+}
+
+CameraAxes camera_axes(const Camera& camera) {
+    const glm::vec3 forward = camera_forward(camera);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0.f, 1.f, 0.f)));
+    return {right, glm::cross(right, forward), -forward};
+}
+
 void pan(Camera& camera, float right, float up) {
     const glm::vec3 forward = camera_forward(camera);
     const glm::vec3 side = glm::normalize(glm::cross(forward, glm::vec3(0.f, 1.f, 0.f)));

@@ -43,5 +43,15 @@ void orbit(Camera& camera, float delta_yaw, float delta_pitch);
 void zoom(Camera& camera, float factor);
 // Moves the target in the view plane by fractions of the visible height at the target.
 void pan(Camera& camera, float right, float up);
+// Turns the eye around the target by `angle` radians counter-clockwise about the world `axis`
+// (a pointer camera mode, §6.3); the camera stays upright (world y up), so a turn about the
+// view axis only moves it as far as its yaw and pitch can show.
+void turn(Camera& camera, const glm::vec3& axis, float angle);
+// The camera's axes in world space: right, up and back (from the target to the eye), as
+// view_matrix() uses them.
+struct CameraAxes {
+    glm::vec3 right, up, back;
+};
+CameraAxes camera_axes(const Camera& camera);
 
 }  // namespace viper::viewer

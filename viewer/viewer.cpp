@@ -6,7 +6,12 @@
 #include <deque>
 #include <thread>
 
+#include <iostream>
+#include <sstream>
+
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/steering/pointer.hpp"
+#include "libcompute/steering/session.hpp"
 #include "viewer/image.hpp"
 
 namespace viper::viewer {
@@ -28,6 +33,47 @@ std::string format(const char* pattern, double a, double b = 0, double c = 0) {
     std::snprintf(text, sizeof text, pattern, a, b, c);
     return text;
 }
+
+steering::CameraBasis basis_of(const Camera& camera) {
+    const CameraAxes axes = camera_axes(camera);
+    const auto vec = [](const glm::vec3& v) { return steering::Vec3{v.x, v.y, v.z}; };
+    return {vec(axes.right), vec(axes.up), vec(axes.back)};
+}
+
+glm::vec3 to_glm(const steering::Vec3& v) {
+    return {float(v.x), float(v.y), float(v.z)};
+}
+
+std::vector<double> components(const Value& value) {
+    return std::visit(
+        [](const auto& v) -> std::vector<double> {
+            using T = std::decay_t<decltype(v)>;
+            if constexpr (std::is_arithmetic_v<T>)
+                return {double(v)};
+            else if constexpr (std::is_same_v<T, Float2>)
+                return {v.x, v.y};
+            else if constexpr (std::is_same_v<T, Float3>)
+                return {v.x, v.y, v.z};
+            else
+                return {v.x, v.y, v.z, v.w};
+        },
+        value);
+}
+
+// What the viewer does with the pointer while a mode is on (issue 15 §2, thesis §6.3–§6.5).
+struct PointerState {
+    steering::PointerMode mode = steering::PointerMode::None;
+    steering::Target target = steering::Target::Parameter;
+    std::string name;  // fine tune
+    std::optional<steering::FineTune> fine_tune;
+    std::vector<double> last_value;  // fine tune: what was last submitted
+    double push_scale = 1;
+    std::optional<steering::Vec3> last_force;
+    std::optional<steering::SpringBoundary> boundary;
+    steering::Vec3 boundary_applied;  // the displacement the walls were given so far
+    steering::Vec3 hands_at_start;
+    double boundary_scale = 1;
+};
 
 }  // namespace
 
@@ -55,9 +101,26 @@ struct Viewer::Impl {
     std::uint64_t window_frames = 0, window_iteration = 0;
     double last_frame_ms = 0;
 
+    // Steering.
+    std::unique_ptr<steering::Session> own_session;
+    steering::Session* session = nullptr;
+    steering::TrackedBody body = steering::rest_pose(), previous_body = body;
+    bool body_moved = false;
+    PointerState pointer;
+    steering::GravityFollower gravity;
+    std::optional<steering::Vec3> last_gravity;  // what following last submitted
+    std::optional<InputActions::Console> console;
+    std::vector<std::string> synced_screenshots;  // after the commands before them
+    Clock::time_point last_frame_start = Clock::now();
+
     Impl(Window& w, Simulator& s, Input& i, ViewerOptions o)
         : window(w), simulator(s), input(i), options(std::move(o)), settings(options.settings) {
         data_set_names = simulator.data_sets().names();
+        session = options.session;
+        if (!session) {
+            own_session = std::make_unique<steering::Session>(simulator);
+            session = own_session.get();
+        }
     }
 
     void request_snapshot() {
@@ -100,9 +163,12 @@ struct Viewer::Impl {
         ++stats.uploads;
     }
 
-    void message(std::string text) {
-        messages.emplace_back(std::move(text), Clock::now() + std::chrono::seconds(4));
-        while (messages.size() > 4)
+    void message(std::string text, std::chrono::seconds shown = std::chrono::seconds(4),
+                 std::size_t most = 4) {
+        if (options.echo_messages)
+            std::cerr << "viewer: " << text << "\n";
+        messages.emplace_back(std::move(text), Clock::now() + shown);
+        while (messages.size() > most)
             messages.pop_front();
     }
 
@@ -124,21 +190,297 @@ struct Viewer::Impl {
                                    ? (names.empty() ? "" : names.front())
                                    : (std::next(it) == names.end() ? "" : *std::next(it));
             Colouring colouring{next, 0.f, 1.f};
-            if (!next.empty()) {
-                const Attribute& attribute = group.attribute(next);
-                const auto lock = attribute.lock();
-                double lo = 0, hi = 0;
-                for (std::size_t i = 0; i < attribute.size(); ++i) {
-                    const double v = attribute.to_scalar(i);
-                    lo = i ? std::min(lo, v) : v;
-                    hi = i ? std::max(hi, v) : v;
-                }
-                colouring.min = float(lo);
-                colouring.max = float(hi);
-            }
+            if (!next.empty())
+                std::tie(colouring.min, colouring.max) = range_of(group.attribute(next));
             apply(render_commands::SetColouring{colouring});
             return;
         }
+    }
+
+    static std::pair<float, float> range_of(const Attribute& attribute) {
+        const auto lock = attribute.lock();
+        double lo = 0, hi = 0;
+        for (std::size_t i = 0; i < attribute.size(); ++i) {
+            const double v = attribute.to_scalar(i);
+            lo = i ? std::min(lo, v) : v;
+            hi = i ? std::max(hi, v) : v;
+        }
+        return {float(lo), float(hi)};
+    }
+
+    // ---- Steering ----
+
+    void submit_phrase(const std::string& phrase) {
+        message("> " + phrase);
+        if (std::string error = session->submit_phrase(phrase); !error.empty())
+            message(error, std::chrono::seconds(8));
+    }
+
+    // Visualize (§6.2): the attribute of the drawn groups, over [from, to] or its current range.
+    void visualize(const steering::Visualize& command) {
+        if (command.name.empty()) {
+            apply(render_commands::SetColouring{Colouring{}});
+            return;
+        }
+        if (command.target == steering::Target::MaterialAttribute) {
+            message("visualize: material attributes are not drawn yet; an attribute can be "
+                    "(e.g. visualize velocity)");
+            return;
+        }
+        const DataSet* set = uploaded_set;
+        if (!set)
+            return;
+        std::optional<std::pair<float, float>> range;
+        for (const ObjectGroup& group : set->groups()) {
+            if (!drawn_as_spheres(group.type()) || !group.has_attribute(command.name))
+                continue;
+            const auto group_range = range_of(group.attribute(command.name));
+            range = range ? std::pair{std::min(range->first, group_range.first),
+                                      std::max(range->second, group_range.second)}
+                          : group_range;
+        }
+        if (!range) {
+            message("visualize: no drawn group has the attribute '" + command.name + "'");
+            return;
+        }
+        Colouring colouring{command.name, float(command.from.value_or(range->first)),
+                            float(command.to.value_or(range->second))};
+        apply(render_commands::SetColouring{colouring});
+    }
+
+    // A parameter's current value, read under its lock from the data set last shown.
+    std::optional<std::vector<double>> parameter_value(const std::string& name) {
+        const DataSet* set = uploaded_set;
+        if (!set || !set->parameters().has(name))
+            return std::nullopt;
+        const Attribute& attribute = set->parameters().get(name);
+        const auto lock = attribute.lock();
+        return components(attribute.get(0));
+    }
+
+    // The mean mass of the drawn bodies (1 without a "mass" attribute), for push's scale.
+    double mean_mass() {
+        const DataSet* set = uploaded_set;
+        if (!set)
+            return 1.0;
+        double sum = 0;
+        std::size_t count = 0;
+        for (const ObjectGroup& group : set->groups()) {
+            if (!drawn_as_spheres(group.type()) || !group.has_attribute("mass"))
+                continue;
+            const Attribute& mass = group.attribute("mass");
+            const auto lock = mass.lock();
+            for (std::size_t i = 0; i < mass.size(); ++i)
+                sum += mass.to_scalar(i);
+            count += mass.size();
+        }
+        return count && sum > 0 ? sum / double(count) : 1.0;
+    }
+
+    void modify(steering::Target target, const std::string& name, Op op,
+                std::vector<double> modifier) {
+        session->submit(steering::Modify{target, name, op, std::move(modifier)});
+    }
+
+    void start_pointer(const steering::Pointer& command) {
+        using steering::PointerMode;
+        if (pointer.mode == PointerMode::Push && pointer.last_force)
+            modify(steering::Target::Parameter, "external_force", Op::Assign, {0, 0, 0});
+        pointer = PointerState{};
+        pointer.mode = command.mode;
+        input.set_pointer_mode(command.mode != PointerMode::None);
+        static constexpr const char* names[] = {"off",  "push",         "move boundary",
+                                                "fine tune", "camera: two hands", "camera: one hand",
+                                                "camera: shoulders"};
+        message(std::string("pointer ") + names[int(command.mode)]);
+        const auto& settings_ = options.pointer;
+        switch (command.mode) {
+            case PointerMode::Push: {
+                const auto g = parameter_value("gravity");
+                const double weight_g =
+                    g && g->size() == 3 ? std::max(1.0, std::sqrt((*g)[0] * (*g)[0] +
+                                                                  (*g)[1] * (*g)[1] +
+                                                                  (*g)[2] * (*g)[2]))
+                                        : 1.0;
+                pointer.push_scale = settings_.push_weights * mean_mass() * weight_g;
+                break;
+            }
+            case PointerMode::MoveBoundary:
+                pointer.boundary.emplace(steering::Vec3{});
+                pointer.hands_at_start = 0.5 * (body.left_hand + body.right_hand);
+                pointer.boundary_scale = settings_.boundary_scale * renderer.scene_box().radius();
+                break;
+            case PointerMode::FineTune: {
+                pointer.target = command.target;
+                pointer.name = command.name;
+                std::vector<double> start{0, 0, 0};
+                double sensitivity = settings_.fine_tune_fraction;
+                if (command.target == steering::Target::Parameter) {
+                    const auto value = parameter_value(command.name);
+                    if (!value) {
+                        message("fine tune: no parameter '" + command.name + "'");
+                        pointer.mode = PointerMode::None;
+                        input.set_pointer_mode(false);
+                        return;
+                    }
+                    start = *value;
+                    double magnitude = 0;
+                    for (double v : start)
+                        magnitude += v * v;
+                    magnitude = std::sqrt(magnitude);
+                    sensitivity *= magnitude > 0 ? magnitude : 1.0;
+                }
+                pointer.fine_tune.emplace(start, body.right_hand, sensitivity);
+                pointer.last_value = start;
+                break;
+            }
+            default:
+                break;
+        }
+    }
+
+    void carry_out(const steering::Command& command) {
+        std::visit(
+            [&](const auto& c) {
+                using T = std::decay_t<decltype(c)>;
+                if constexpr (std::is_same_v<T, steering::Visualize>) {
+                    visualize(c);
+                } else if constexpr (std::is_same_v<T, steering::Pointer>) {
+                    start_pointer(c);
+                } else if constexpr (std::is_same_v<T, steering::GravityFollowsCamera>) {
+                    if (c.on) {
+                        const auto g = parameter_value("gravity");
+                        if (!g || g->size() != 3) {
+                            message("gravity follows camera: this data set has no gravity");
+                            return;
+                        }
+                        gravity.start({(*g)[0], (*g)[1], (*g)[2]}, basis_of(camera));
+                        last_gravity = steering::Vec3{(*g)[0], (*g)[1], (*g)[2]};
+                        message("gravity follows the camera");
+                    } else {
+                        gravity.stop();
+                        message("gravity stays");
+                    }
+                } else if constexpr (std::is_same_v<T, steering::Gravity>) {
+                    if (c.change == steering::GravityChange::Freeze) {
+                        gravity.freeze();
+                        message("gravity frozen");
+                    } else if (c.change == steering::GravityChange::Unfreeze) {
+                        gravity.unfreeze();
+                        message("gravity unfrozen");
+                    }
+                } else if constexpr (std::is_same_v<T, steering::Help>) {
+                    std::istringstream lines(steering::help_text(session->vocabulary()));
+                    for (std::string line; std::getline(lines, line);)
+                        message(line, std::chrono::seconds(20), 40);
+                } else if constexpr (std::is_same_v<T, steering::Exit>) {
+                    window.request_close();
+                }
+            },
+            command);
+    }
+
+    // Replies and front-end commands of the session, then what the pointer and gravity do.
+    void steer_commands() {
+        for (std::string& reply : session->take_replies())
+            message(std::move(reply), std::chrono::seconds(6));
+        for (const steering::Command& command : session->take_front_end_commands())
+            carry_out(command);
+    }
+
+    void steer_frame(double dt) {
+        using steering::PointerMode;
+        steer_commands();
+        const steering::CameraBasis basis = basis_of(camera);
+        std::optional<steering::CameraMotion> motion;
+        switch (pointer.mode) {
+            case PointerMode::CameraTwoHands:
+                if (body_moved)
+                    motion = steering::two_hands_motion(previous_body, body);
+                break;
+            case PointerMode::CameraOneHand:
+                motion = steering::one_hand_motion(body, dt);
+                break;
+            case PointerMode::CameraShoulders:
+                motion = steering::shoulders_motion(body, dt);
+                break;
+            case PointerMode::Push: {
+                const steering::Vec3 force = steering::push_force(body, basis, pointer.push_scale);
+                if (!pointer.last_force || length(force - *pointer.last_force) >
+                                               1e-4 * std::max(1.0, length(force))) {
+                    modify(steering::Target::Parameter, "external_force", Op::Assign,
+                           {force.x, force.y, force.z});
+                    pointer.last_force = force;
+                }
+                break;
+            }
+            case PointerMode::MoveBoundary: {
+                const steering::Vec3 hands = 0.5 * (body.left_hand + body.right_hand);
+                pointer.boundary->set_target(steering::view_to_world(
+                    basis, pointer.boundary_scale * (hands - pointer.hands_at_start)));
+                pointer.boundary->update(dt);
+                // The walls follow the spring: their points move by the displacement's change.
+                const steering::Vec3 delta = pointer.boundary->position() - pointer.boundary_applied;
+                const double parts[3] = {delta.x, delta.y, delta.z};
+                static constexpr const char* views[] = {"point.x", "point.y", "point.z"};
+                bool moved = false;
+                for (int i = 0; i < 3; ++i)
+                    if (std::abs(parts[i]) > 1e-6 * std::max(1.f, renderer.scene_box().radius())) {
+                        modify(steering::Target::Attribute, views[i], Op::Add, {parts[i]});
+                        moved = true;
+                    }
+                if (moved)
+                    pointer.boundary_applied = pointer.boundary->position();
+                break;
+            }
+            case PointerMode::FineTune: {
+                if (!body_moved || !pointer.fine_tune)
+                    break;
+                const std::vector<double> value = pointer.fine_tune->value(body.right_hand);
+                if (pointer.target == steering::Target::Parameter) {
+                    modify(pointer.target, pointer.name, Op::Assign, value);
+                } else {
+                    // Attributes: each selected object keeps its own value, so the change is
+                    // added (a vector component by component through its views).
+                    for (std::size_t i = 0; i < value.size() && i < 3; ++i) {
+                        const double change = value[i] - pointer.last_value[i];
+                        if (change == 0)
+                            continue;
+                        static constexpr const char* suffix[] = {".x", ".y", ".z"};
+                        modify(pointer.target, pointer.name + (value.size() > 1 ? suffix[i] : ""),
+                               Op::Add, {change});
+                    }
+                }
+                pointer.last_value = value;
+                break;
+            }
+            case PointerMode::None:
+                break;
+        }
+        if (motion && (motion->angle != 0 || motion->zoom != 1)) {
+            // The scene turns by the motion as the user sees it: the camera by its inverse.
+            turn(camera, to_glm(steering::view_to_world(basis, motion->axis)),
+                 -float(motion->angle));
+            zoom(camera, float(motion->zoom));
+        }
+        body_moved = false;
+        previous_body = body;
+        // Gravity follows the camera (§6.4): the base turned with the camera's basis, unless
+        // frozen; submitted when it changed.
+        if (const auto g = gravity.update(basis_of(camera))) {
+            if (!last_gravity || length(*g - *last_gravity) > 1e-5 * std::max(1.0, length(*g))) {
+                modify(steering::Target::Parameter, "gravity", Op::Assign, {g->x, g->y, g->z});
+                last_gravity = *g;
+            }
+        }
+    }
+
+    // The next frame shows every command submitted so far: a snapshot after them.
+    void sync_snapshot() {
+        wait_for_snapshot();
+        request_snapshot();
+        wait_for_snapshot();
+        steer_commands();
     }
 
     void apply(const RenderCommand& command) {
@@ -170,7 +512,19 @@ struct Viewer::Impl {
     }
 
     void handle_input() {
-        const InputActions actions = input.poll();
+        InputActions actions = input.poll();
+        for (auto& text : actions.messages)
+            message(std::move(text), std::chrono::seconds(8));
+        if (actions.console)
+            console = actions.console->open ? actions.console : std::nullopt;
+        if (actions.body) {
+            body = *actions.body;
+            body_moved = true;
+        }
+        for (const auto& phrase : actions.phrases)
+            submit_phrase(phrase);
+        for (auto& path : actions.screenshots)
+            synced_screenshots.push_back(std::move(path));
         orbit(camera, actions.orbit_yaw, actions.orbit_pitch);
         zoom(camera, actions.zoom);
         pan(camera, actions.pan_right, actions.pan_up);
@@ -235,6 +589,8 @@ struct Viewer::Impl {
             messages.pop_front();
         for (const auto& entry : messages)
             lines.push_back(entry.first);
+        if (console)
+            lines.push_back("> " + console->text + "_");
         return lines;
     }
 
@@ -275,6 +631,15 @@ struct Viewer::Impl {
             handle_input();
             for (const auto& command : queue.drain())
                 apply(command);
+            const double dt = std::chrono::duration<double>(frame_start - last_frame_start).count();
+            last_frame_start = frame_start;
+            steer_frame(std::min(dt, 0.1));  // a stalled frame does not fling the camera
+            if (!synced_screenshots.empty()) {
+                sync_snapshot();
+                for (auto& path : synced_screenshots)
+                    pending_screenshots.push_back(std::move(path));
+                synced_screenshots.clear();
+            }
             const bool last = options.frames > 0 && stats.frames + 1 >= options.frames;
             if (last) {
                 // The last frame of a headless run shows the state after the final snapshot.
@@ -318,6 +683,9 @@ Viewer::~Viewer() = default;
 
 void Viewer::submit(RenderCommand command) {
     impl_->queue.push(std::move(command));
+}
+steering::Session& Viewer::session() {
+    return *impl_->session;
 }
 void Viewer::run() {
     impl_->run();

@@ -18,6 +18,7 @@
 #include "libcompute/simulators/output/atomic_file.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
 #include "viewer/input.hpp"
+#include "viewer/script_input.hpp"
 #include "viewer/sky_box.hpp"
 #include "viewer/viewer.hpp"
 #include "viewer/window.hpp"
@@ -39,6 +40,7 @@ struct ViewOptions : SimulationChoices {
     std::optional<float> colour_min, colour_max;
     std::string sky_box;  // directory of six faces (viewer/sky_box.hpp); empty: the built-in sky
     bool paused = false;
+    std::string script;  // scripted input (JSON lines, viewer/script_input.hpp)
 };
 
 constexpr std::pair<int, int> kDefaultSize{1280, 720};
@@ -94,7 +96,13 @@ void view(const ViewOptions& options) {
         }
     }
 
+    // A bad script before anything is loaded, naming its line and field.
+    std::vector<viewer::ScriptEvent> script;
+    if (!options.script.empty())
+        script = viewer::read_script(options.script);
+
     viewer::ViewerOptions viewer_options;
+    viewer_options.echo_messages = true;  // replies and errors on stderr as well
     viewer_options.settings.effects = viewer::parse_effects(options.effects);
     viewer_options.settings.stereo = viewer::parse_stereo_mode(options.stereo);
     viewer_options.settings.colouring = {options.colour, options.colour_min.value_or(0.f),
@@ -134,11 +142,13 @@ void view(const ViewOptions& options) {
     // failure, if any, reported before the error goes on to main.
     try {
         simulator.start_thread();
-        std::unique_ptr<viewer::Input> input;
-        if (headless)
-            input = std::make_unique<viewer::DummyInput>();
-        else
-            input = std::make_unique<viewer::GlfwInput>(window);
+        // Headless runs read no keyboard, mouse or gamepad: only the script, if any.
+        std::vector<std::unique_ptr<viewer::InputSource>> sources;
+        if (!options.script.empty())
+            sources.push_back(std::make_unique<viewer::ScriptInput>(std::move(script)));
+        std::unique_ptr<viewer::Input> input =
+            headless ? std::make_unique<viewer::PolledInput>(std::move(sources))
+                     : viewer::make_window_input(window, std::move(sources));
         viewer::Viewer live(window, simulator, *input, viewer_options);
         live.run();
         const auto& stats = live.stats();
@@ -188,6 +198,12 @@ void add_view_command(CLI::App& app) {
                         "top, bottom, front, back) .png/.jpg; default: the built-in sky");
     add_simulation_options(*command, *options);
     command->add_flag("--paused", options->paused, "Start with the simulation paused");
+    command
+        ->add_option("--script", options->script,
+                     "Scripted input: JSON lines of timed events ({\"frame\": 10, \"say\": "
+                     "\"select all spheres\"}, key, hand, orbit, zoom, screenshot, quit; "
+                     "docs/viewer.md)")
+        ->check(CLI::ExistingFile);
     command->callback([options] { view(*options); });
 }
 
