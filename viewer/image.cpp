@@ -1,8 +1,11 @@
 #include "viewer/image.hpp"
 
+#include <stb_image.h>
 #include <stb_image_write.h>
 
 #include <algorithm>
+#include <cstring>
+#include <memory>
 
 #include "libcompute/runtime/error.hpp"
 
@@ -24,6 +27,21 @@ void save_png(const std::string& path, const Image& image) {
     if (!stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(),
                         image.width * 4))
         throw Error("cannot write the PNG file '" + path + "'");
+}
+
+Image load_png(const std::string& path) {
+    int width = 0, height = 0, channels = 0;
+    const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
+        stbi_load(path.c_str(), &width, &height, &channels, 4), stbi_image_free);
+    if (!pixels)
+        throw Error("cannot read the image '" + path +
+                    "': " + (stbi_failure_reason() ? stbi_failure_reason() : "unknown error"));
+    Image image;
+    image.width = width;
+    image.height = height;
+    image.rgba.resize(std::size_t(width) * std::size_t(height) * 4);
+    std::memcpy(image.rgba.data(), pixels.get(), image.rgba.size());
+    return image;
 }
 
 Hsv rgb_to_hsv(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) {

@@ -18,6 +18,8 @@ struct Image {
 
 // Writes a PNG (stb_image_write); Error naming the path when it cannot be written.
 void save_png(const std::string& path, const Image& image);
+// Reads a PNG (or JPEG) as RGBA8 (stb_image); Error naming the path and stb's reason.
+Image load_png(const std::string& path);
 
 // Hue in degrees [0, 360) of an RGB colour (0..255 each), saturation and value in [0, 1].
 struct Hsv {

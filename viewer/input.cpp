@@ -311,17 +311,35 @@ void bind_key(int key, int action, InputActions& actions) {
     }
 }
 
-constexpr std::pair<const char*, int> kKeyNames[] = {
-    {"space", GLFW_KEY_SPACE}, {"p", GLFW_KEY_P},         {"n", GLFW_KEY_N},
-    {"r", GLFW_KEY_R},         {"d", GLFW_KEY_D},         {"c", GLFW_KEY_C},
-    {"v", GLFW_KEY_V},         {"comma", GLFW_KEY_COMMA}, {"period", GLFW_KEY_PERIOD},
-    {"q", GLFW_KEY_Q},         {"escape", GLFW_KEY_ESCAPE}, {"1", GLFW_KEY_1},
-    {"2", GLFW_KEY_2},         {"3", GLFW_KEY_3},         {"4", GLFW_KEY_4},
-    {"5", GLFW_KEY_5},         {"6", GLFW_KEY_6},         {"7", GLFW_KEY_7},
-    {"8", GLFW_KEY_8},         {"left", GLFW_KEY_LEFT},   {"right", GLFW_KEY_RIGHT},
-    {"up", GLFW_KEY_UP},       {"down", GLFW_KEY_DOWN},   {"plus", GLFW_KEY_EQUAL},
-    {"minus", GLFW_KEY_MINUS}, {"w", GLFW_KEY_W},         {"a", GLFW_KEY_A},
-    {"s", GLFW_KEY_S},         {"f", GLFW_KEY_F}};
+constexpr std::pair<const char*, int> kKeyNames[] = {{"space", GLFW_KEY_SPACE},
+                                                     {"p", GLFW_KEY_P},
+                                                     {"n", GLFW_KEY_N},
+                                                     {"r", GLFW_KEY_R},
+                                                     {"d", GLFW_KEY_D},
+                                                     {"c", GLFW_KEY_C},
+                                                     {"v", GLFW_KEY_V},
+                                                     {"comma", GLFW_KEY_COMMA},
+                                                     {"period", GLFW_KEY_PERIOD},
+                                                     {"q", GLFW_KEY_Q},
+                                                     {"escape", GLFW_KEY_ESCAPE},
+                                                     {"1", GLFW_KEY_1},
+                                                     {"2", GLFW_KEY_2},
+                                                     {"3", GLFW_KEY_3},
+                                                     {"4", GLFW_KEY_4},
+                                                     {"5", GLFW_KEY_5},
+                                                     {"6", GLFW_KEY_6},
+                                                     {"7", GLFW_KEY_7},
+                                                     {"8", GLFW_KEY_8},
+                                                     {"left", GLFW_KEY_LEFT},
+                                                     {"right", GLFW_KEY_RIGHT},
+                                                     {"up", GLFW_KEY_UP},
+                                                     {"down", GLFW_KEY_DOWN},
+                                                     {"plus", GLFW_KEY_EQUAL},
+                                                     {"minus", GLFW_KEY_MINUS},
+                                                     {"w", GLFW_KEY_W},
+                                                     {"a", GLFW_KEY_A},
+                                                     {"s", GLFW_KEY_S},
+                                                     {"f", GLFW_KEY_F}};
 
 }  // namespace
 
@@ -418,7 +436,8 @@ std::optional<InputSource::Update> KeyboardMouse::read(std::uint64_t) {
                 break;
             case Event::Scroll:
                 if (pointer) {  // the hand forward (scroll up) and back
-                    s.offsets.right_hand.z = std::clamp(s.offsets.right_hand.z - 0.1 * e.y, -1.0, 1.0);
+                    s.offsets.right_hand.z =
+                        std::clamp(s.offsets.right_hand.z - 0.1 * e.y, -1.0, 1.0);
                     body_moved = true;
                 } else {
                     actions.zoom *= e.y > 0 ? 0.9f : 1.f / 0.9f;

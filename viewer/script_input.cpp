@@ -45,7 +45,9 @@ int nesting(std::string_view line) {
 struct LineReader {
     std::string where;  // "script.jsonl:12"
 
-    [[noreturn]] void fail(const std::string& problem) const { throw Error(where + ": " + problem); }
+    [[noreturn]] void fail(const std::string& problem) const {
+        throw Error(where + ": " + problem);
+    }
 
     double number(const json& value, const std::string& field, double lo, double hi) const {
         if (!value.is_number())

@@ -223,8 +223,9 @@ struct Viewer::Impl {
             return;
         }
         if (command.target == steering::Target::MaterialAttribute) {
-            message("visualize: material attributes are not drawn yet; an attribute can be "
-                    "(e.g. visualize velocity)");
+            message(
+                "visualize: material attributes are not drawn yet; an attribute can be "
+                "(e.g. visualize velocity)");
             return;
         }
         const DataSet* set = uploaded_set;
@@ -289,8 +290,12 @@ struct Viewer::Impl {
         pointer = PointerState{};
         pointer.mode = command.mode;
         input.set_pointer_mode(command.mode != PointerMode::None);
-        static constexpr const char* names[] = {"off",  "push",         "move boundary",
-                                                "fine tune", "camera: two hands", "camera: one hand",
+        static constexpr const char* names[] = {"off",
+                                                "push",
+                                                "move boundary",
+                                                "fine tune",
+                                                "camera: two hands",
+                                                "camera: one hand",
                                                 "camera: shoulders"};
         message(std::string("pointer ") + names[int(command.mode)]);
         const auto& settings_ = options.pointer;
@@ -298,10 +303,10 @@ struct Viewer::Impl {
             case PointerMode::Push: {
                 const auto g = parameter_value("gravity");
                 const double weight_g =
-                    g && g->size() == 3 ? std::max(1.0, std::sqrt((*g)[0] * (*g)[0] +
-                                                                  (*g)[1] * (*g)[1] +
-                                                                  (*g)[2] * (*g)[2]))
-                                        : 1.0;
+                    g && g->size() == 3
+                        ? std::max(1.0, std::sqrt((*g)[0] * (*g)[0] + (*g)[1] * (*g)[1] +
+                                                  (*g)[2] * (*g)[2]))
+                        : 1.0;
                 pointer.push_scale = settings_.push_weights * mean_mass() * weight_g;
                 break;
             }
@@ -374,7 +379,12 @@ struct Viewer::Impl {
                     for (std::string line; std::getline(lines, line);)
                         message(line, std::chrono::seconds(20), 40);
                 } else if constexpr (std::is_same_v<T, steering::Exit>) {
-                    window.request_close();
+                    window.request_close();  // the session stopped the simulator
+                } else if constexpr (std::is_same_v<T, steering::Start>) {
+                    running = true;  // what space toggles next
+                } else if constexpr (std::is_same_v<T, steering::Pause> ||
+                                     std::is_same_v<T, steering::Step>) {
+                    running = false;
                 }
             },
             command);
@@ -406,8 +416,8 @@ struct Viewer::Impl {
                 break;
             case PointerMode::Push: {
                 const steering::Vec3 force = steering::push_force(body, basis, pointer.push_scale);
-                if (!pointer.last_force || length(force - *pointer.last_force) >
-                                               1e-4 * std::max(1.0, length(force))) {
+                if (!pointer.last_force ||
+                    length(force - *pointer.last_force) > 1e-4 * std::max(1.0, length(force))) {
                     modify(steering::Target::Parameter, "external_force", Op::Assign,
                            {force.x, force.y, force.z});
                     pointer.last_force = force;
@@ -420,7 +430,8 @@ struct Viewer::Impl {
                     basis, pointer.boundary_scale * (hands - pointer.hands_at_start)));
                 pointer.boundary->update(dt);
                 // The walls follow the spring: their points move by the displacement's change.
-                const steering::Vec3 delta = pointer.boundary->position() - pointer.boundary_applied;
+                const steering::Vec3 delta =
+                    pointer.boundary->position() - pointer.boundary_applied;
                 const double parts[3] = {delta.x, delta.y, delta.z};
                 static constexpr const char* views[] = {"point.x", "point.y", "point.z"};
                 bool moved = false;

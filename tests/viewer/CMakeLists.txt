@@ -63,3 +63,7 @@ add_test(NAME viewer.cli_sky_box_without_faces_is_named
                  --sky-box ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(viewer.cli_sky_box_without_faces_is_named PROPERTIES
   PASS_REGULAR_EXPRESSION "no image for the \\+x face \\(px\\); looked for px.png, px.jpg")
+# The scripted steering session (scripted_session_test.cpp) runs `viper view` as a user does.
+add_dependencies(viewer_tests viper)
+target_compile_definitions(viewer_tests PRIVATE VIPER_BINARY="$<TARGET_FILE:viper>"
+                           VIPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -156,7 +156,7 @@ TEST(ConsoleLine, TypesSubmitsOnEnterAndCancelsOnEscape) {
     console.press(Key::Open);
     for (const char c : std::string("select all spheress"))
         console.type(char32_t(c));
-    console.type(U'\n');     // not printable
+    console.type(U'\n');      // not printable
     console.type(U'\u00e9');  // outside ASCII
     console.press(Key::Backspace);
     EXPECT_EQ(console.text(), "select all spheres");
@@ -202,11 +202,11 @@ TEST(Script, EventsAreReadSortedByFrameWithTheirActions) {
 }
 
 TEST(Script, TheInputHandsOverOneFrameAtATimeWithTheBodyAfterIt) {
-    viewer::ScriptInput input(viewer::parse_script(
-        "{\"frame\": 3, \"say\": \"pause\"}\n"
-        "{\"frame\": 7, \"hand\": [0.5, 0, -0.3]}\n"
-        "{\"frame\": 7, \"left_hand\": [-0.5, 0, -0.3]}\n",
-        "t"));
+    viewer::ScriptInput input(
+        viewer::parse_script("{\"frame\": 3, \"say\": \"pause\"}\n"
+                             "{\"frame\": 7, \"hand\": [0.5, 0, -0.3]}\n"
+                             "{\"frame\": 7, \"left_hand\": [-0.5, 0, -0.3]}\n",
+                             "t"));
     auto first = input.read(0);
     ASSERT_TRUE(first.has_value());
     EXPECT_EQ(first->not_before_frame, 3u);
@@ -251,8 +251,8 @@ TEST(Script, ErrorsNameTheLineAndTheField) {
               0u);  // infinite: refused either by the parser or as not finite
     EXPECT_EQ(script_error("{\"frame\": 2, \"zoom\": 0}"),
               "s.jsonl:1: 'zoom' must be a finite number in [0.001, 1000.0]");
-    EXPECT_EQ(script_error("{\"frame\": 2, \"key\": \"F13\"}").rfind(
-                  "s.jsonl:1: unknown key 'F13' (known: space, p, n,", 0),
+    EXPECT_EQ(script_error("{\"frame\": 2, \"key\": \"F13\"}")
+                  .rfind("s.jsonl:1: unknown key 'F13' (known: space, p, n,", 0),
               0u);
     EXPECT_EQ(script_error("{\"frame\": 2, \"say\": \"a\", \"key\": \"n\"}"),
               "s.jsonl:1: more than one event on a line (one per line)");
@@ -263,11 +263,9 @@ TEST(Script, ErrorsNameTheLineAndTheField) {
               "s.jsonl:1: 'say' must have 1 to 1000 characters");
     EXPECT_EQ(script_error("{\"frame\": 2, \"say\": \"a\\u0001b\"}"),
               "s.jsonl:1: 'say' holds a control character");
-    EXPECT_EQ(script_error(std::string(10000, '[')),
-              "s.jsonl:1: line longer than 4096 characters");
+    EXPECT_EQ(script_error(std::string(10000, '[')), "s.jsonl:1: line longer than 4096 characters");
     EXPECT_EQ(script_error(std::string(100, '[')), "s.jsonl:1: nested deeper than 4 levels");
-    EXPECT_EQ(script_error(std::string(viewer::kMaxScriptBytes + 1, ' ')).find("larger than"),
-              9u);
+    EXPECT_EQ(script_error(std::string(viewer::kMaxScriptBytes + 1, ' ')).find("larger than"), 9u);
     try {
         viewer::read_script("/no/such/script.jsonl");
         FAIL() << "expected an Error";
@@ -279,10 +277,10 @@ TEST(Script, ErrorsNameTheLineAndTheField) {
 TEST(Gamepad, SticksMoveTheHandsTriggersPushThemForwardAndTheDPadLeans) {
     viewer::GamepadState rest, pad;
     EXPECT_FALSE(viewer::map_gamepad(rest, rest, 0.01).body.has_value());  // nothing changed
-    pad.axes[2] = 0.5f;   // right stick right
-    pad.axes[3] = -1.f;   // and fully up (GLFW: y down is +)
-    pad.axes[4] = 1.f;    // left trigger fully pressed
-    pad.axes[0] = 0.05f;  // left stick inside the dead zone
+    pad.axes[2] = 0.5f;                                                    // right stick right
+    pad.axes[3] = -1.f;      // and fully up (GLFW: y down is +)
+    pad.axes[4] = 1.f;       // left trigger fully pressed
+    pad.axes[0] = 0.05f;     // left stick inside the dead zone
     pad.buttons[12] = true;  // D-pad right
     const InputActions actions = viewer::map_gamepad(pad, rest, 0.01);
     ASSERT_TRUE(actions.body.has_value());
@@ -301,12 +299,12 @@ TEST(Gamepad, ButtonsActOnPressAndTheBumpersZoomWhileHeld) {
     viewer::GamepadState before, now;
     now.buttons[7] = true;  // Start
     now.buttons[5] = true;  // right bumper: in
-    const InputActions pressed = viewer::map_gamepad(now, before, 0.5);
+    const InputActions pressed = viewer::map_gamepad(now, before, 0.2);
     EXPECT_TRUE(pressed.toggle_pause);
-    EXPECT_NEAR(pressed.zoom, 1 / std::sqrt(1.5), 1e-6);  // 1.5× per second, for 0.5 s
-    const InputActions held = viewer::map_gamepad(now, now, 0.5);
+    EXPECT_NEAR(pressed.zoom, std::pow(1.5, -0.2), 1e-6);  // 1.5× per second, for 0.2 s
+    const InputActions held = viewer::map_gamepad(now, now, 0.2);
     EXPECT_FALSE(held.toggle_pause);  // still held: no second press
-    EXPECT_NEAR(held.zoom, 1 / std::sqrt(1.5), 1e-6);
+    EXPECT_NEAR(held.zoom, std::pow(1.5, -0.2), 1e-6);
 }
 
 TEST(Camera, TurnsAboutAWorldAxisAndHasTheViewMatrixAxes) {
