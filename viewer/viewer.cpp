@@ -301,6 +301,12 @@ struct Viewer::Impl {
         const auto& settings_ = options.pointer;
         switch (command.mode) {
             case PointerMode::Push: {
+                if (!parameter_value("external_force")) {
+                    message("push: this data set has no parameter 'external_force'");
+                    pointer.mode = PointerMode::None;
+                    input.set_pointer_mode(false);
+                    return;
+                }
                 const auto g = parameter_value("gravity");
                 const double weight_g =
                     g && g->size() == 3
@@ -310,11 +316,27 @@ struct Viewer::Impl {
                 pointer.push_scale = settings_.push_weights * mean_mass() * weight_g;
                 break;
             }
-            case PointerMode::MoveBoundary:
+            case PointerMode::MoveBoundary: {
+                // The boundary is the plane groups' walls, moved as selected objects: the
+                // language must know the plane type for "select all planes".
+                bool selectable = false;
+                for (const auto& type : session->vocabulary().types)
+                    if (type.name == to_string(ObjectType::Plane))
+                        for (const steering::Word& word : type.attributes)
+                            selectable |= word.key == steering::kSelectionAttribute;
+                if (!selectable) {
+                    message(
+                        "move boundary: the walls (plane groups) cannot be selected in "
+                        "this data set, so they cannot be moved");
+                    pointer.mode = PointerMode::None;
+                    input.set_pointer_mode(false);
+                    return;
+                }
                 pointer.boundary.emplace(steering::Vec3{});
                 pointer.hands_at_start = 0.5 * (body.left_hand + body.right_hand);
                 pointer.boundary_scale = settings_.boundary_scale * renderer.scene_box().radius();
                 break;
+            }
             case PointerMode::FineTune: {
                 pointer.target = command.target;
                 pointer.name = command.name;

@@ -110,7 +110,7 @@ class SpringBoundary {
   public:
     explicit SpringBoundary(const Vec3& position, Spring spring = {});
     void set_target(const Vec3& target) { target_ = target; }
-    // Advances by dt seconds (dt ≤ 0 or not finite: nothing happens).
+    // Advances by dt seconds, in steps of at most 0.1/√k (dt ≤ 0 or not finite: nothing).
     void update(double dt);
     const Vec3& position() const { return position_; }
     const Vec3& velocity() const { return velocity_; }

@@ -207,6 +207,17 @@ TEST(SpringBoundary, FollowsTheCriticallyDampedResponseWithItsVelocity) {
     EXPECT_NEAR(peak_speed, omega * length(target) / std::exp(1.0), 1e-3);  // at t = 1/ω
 }
 
+TEST(SpringBoundary, ALongFrameIsSplitIntoStableStepsAndStillFollowsTheResponse) {
+    // One update of 0.5 s (ω dt = 5: a single semi-implicit step would overshoot wildly) is
+    // 50 steps of 0.01 s; their first-order error stays near ω h = 0.1 of the scale.
+    SpringBoundary boundary({0, 0, 0});
+    boundary.set_target({1, 0, 0});
+    boundary.update(0.5);
+    const double expected = 1 - (1 + 5.0) * std::exp(-5.0);  // d(t) = d0 (1 + ω t) e^{-ω t}
+    EXPECT_NEAR(boundary.position().x, expected, 0.05);
+    EXPECT_LE(boundary.position().x, 1.0);
+}
+
 TEST(SpringBoundary, RestsAtItsTargetAndIgnoresBadTimeSteps) {
     SpringBoundary boundary({1, 2, 3});
     boundary.update(0.1);
