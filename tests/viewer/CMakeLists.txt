@@ -67,3 +67,11 @@ set_tests_properties(viewer.cli_sky_box_without_faces_is_named PROPERTIES
 add_dependencies(viewer_tests viper)
 target_compile_definitions(viewer_tests PRIVATE VIPER_BINARY="$<TARGET_FILE:viper>"
                            VIPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A malformed script is refused before anything is loaded, naming the file, line and field.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_script.jsonl
+     "{\"frame\": 1, \"say\": \"start\"}\n{\"frame\": 2, \"hand\": [1, 2]}\n")
+add_test(NAME viewer.cli_bad_script_is_named
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh $<TARGET_FILE:viper> view --frames 1
+                 --script ${CMAKE_CURRENT_BINARY_DIR}/bad_script.jsonl)
+set_tests_properties(viewer.cli_bad_script_is_named PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_script.jsonl:2: 'hand' must be an array of 3 numbers")

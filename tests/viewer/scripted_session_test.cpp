@@ -69,7 +69,9 @@ TEST(ScriptedSession, SelectsRecoloursTurnsGravityWithTheCameraAndRemoves) {
                << "{\"frame\": 11, \"screenshot\": \"" << shot("orbited.png") << "\"}\n"
                << "{\"frame\": 12, \"say\": \"remove selected\"}\n"
                << "{\"frame\": 14, \"screenshot\": \"" << shot("removed.png") << "\"}\n"
-               << "{\"frame\": 15, \"say\": \"select 5 spherez\"}\n";
+               << "{\"frame\": 13, \"say\": \"help\"}\n"
+               << "{\"frame\": 15, \"say\": \"select 5 spherez\"}\n"
+               << "{\"frame\": 16, \"say\": \"exit\"}\n";
     }
     const fs::path log = dir / "log.txt";
     const std::string command = std::string(VIPER_BINARY) + " view " + VIPER_SOURCE_DIR +
@@ -84,6 +86,9 @@ TEST(ScriptedSession, SelectsRecoloursTurnsGravityWithTheCameraAndRemoves) {
     EXPECT_NE(output.find("selected 100 of 300 spheres"), std::string::npos) << output;
     EXPECT_NE(output.find("removed 100 spheres"), std::string::npos) << output;
     EXPECT_NE(output.find("no object type 'spherez'; did you mean spheres?"), std::string::npos);
+    EXPECT_NE(output.find("viewer: Commands (typed or said"), std::string::npos);  // help
+    // "exit" at frame 16 ends the run before the 18 frames asked for.
+    EXPECT_NE(output.find("viewer: 17 frames"), std::string::npos) << output;
 
     // Gravity followed the camera (§6.4): the base gravity (0, -9.81, 0) taken into view space
     // with the fitted camera (yaw 0.6, pitch 0.4), turned back to world space with the orbited
