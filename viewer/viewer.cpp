@@ -356,6 +356,28 @@ struct Viewer::Impl {
                         magnitude += v * v;
                     magnitude = std::sqrt(magnitude);
                     sensitivity *= magnitude > 0 ? magnitude : 1.0;
+                } else {
+                    // The change is added to each selected object's own value: start at 0 with
+                    // as many components as the (material) attribute has.
+                    const steering::Vocabulary words = session->vocabulary();
+                    std::optional<ElementType> type;
+                    const auto find = [&](const std::vector<steering::Word>& list) {
+                        for (const steering::Word& word : list)
+                            if (word.key == command.name)
+                                type = word.type;
+                    };
+                    if (command.target == steering::Target::MaterialAttribute)
+                        find(words.material_attributes);
+                    else
+                        for (const auto& t : words.types)
+                            find(t.attributes);
+                    if (!type) {
+                        message("fine tune: no attribute '" + command.name + "'");
+                        pointer.mode = PointerMode::None;
+                        input.set_pointer_mode(false);
+                        return;
+                    }
+                    start.assign(component_count(*type), 0.0);
                 }
                 pointer.fine_tune.emplace(start, body.right_hand, sensitivity);
                 pointer.last_value = start;

@@ -15,6 +15,7 @@
 #include "viewer/camera.hpp"
 #include "viewer/console.hpp"
 #include "viewer/input.hpp"
+#include "viewer/phrase_source.hpp"
 #include "viewer/script_input.hpp"
 
 namespace viper {
@@ -324,6 +325,39 @@ TEST(Camera, TurnsAboutAWorldAxisAndHasTheViewMatrixAxes) {
         EXPECT_NEAR(view[i][1], axes.up[i], 1e-5f);
         EXPECT_NEAR(view[i][2], axes.back[i], 1e-5f);
     }
+}
+
+}  // namespace
+}  // namespace viper
+
+namespace viper {
+namespace {
+
+TEST(PhraseSource, AcceptedPhrasesGoToTheSessionOthersAreShownOnly) {
+    std::vector<viewer::Heard> queue = {{"select all spheres", true, 0.9, ""},
+                                        {"select all sphere", false, 0.31, ""},
+                                        {"", false, 0, ""},
+                                        {"", false, 0, "microphone lost"}};
+    std::size_t next = 0;
+    viewer::PhraseSource speech("speech", [&]() -> std::optional<viewer::Heard> {
+        if (next >= queue.size())
+            return std::nullopt;
+        return queue[next++];
+    });
+    auto accepted = speech.read(0);
+    ASSERT_TRUE(accepted.has_value());
+    EXPECT_EQ(accepted->actions.phrases, std::vector<std::string>{"select all spheres"});
+    auto doubtful = speech.read(0);
+    ASSERT_TRUE(doubtful.has_value());
+    EXPECT_TRUE(doubtful->actions.phrases.empty());
+    EXPECT_EQ(doubtful->actions.messages,
+              std::vector<std::string>{
+                  "speech heard 'select all sphere' (confidence 0.31): not applied"});
+    EXPECT_FALSE(speech.read(0).has_value());  // nothing in the grammar
+    auto failed = speech.read(0);
+    ASSERT_TRUE(failed.has_value());
+    EXPECT_EQ(failed->actions.messages, std::vector<std::string>{"speech: microphone lost"});
+    EXPECT_FALSE(speech.read(0).has_value());
 }
 
 }  // namespace

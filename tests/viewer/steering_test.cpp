@@ -33,6 +33,12 @@ class StillSimulator final : public Simulator {
     }
     ~StillSimulator() override { shutdown(); }
 
+    float radius(std::size_t i) {
+        return data_sets().active().group("spheres").attribute("radius").at<float>(i);
+    }
+    Float3 velocity(std::size_t i) {
+        return data_sets().active().group("spheres").attribute("velocity").at<Float3>(i);
+    }
     Float3 wall_point(std::size_t i) {
         return data_sets().active().group("walls").attribute("point").at<Float3>(i);
     }
@@ -126,6 +132,25 @@ TEST(SteeringViewer, FineTuneOnAVectorTakesThreeComponents) {
     EXPECT_NEAR(g[0], 0.981, 1e-4);
     EXPECT_NEAR(g[1], -9.81 + 1.962, 1e-4);
     EXPECT_NEAR(g[2], -0.981, 1e-4);
+}
+
+TEST(SteeringViewer, FineTuneOnAttributesAddsTheChangeToTheSelectedObjects) {
+    StillSimulator simulator;
+    InputActions moved;
+    moved.body = steering::rest_pose();
+    moved.body->right_hand += steering::Vec3{0.1, 0.2, -0.1};
+    InputActions further = moved;
+    further.body->right_hand += steering::Vec3{0.1, 0, 0};
+    // One unit per unit of hand movement; the second sphere is not selected.
+    run(simulator, {saying("select 1 sphere"), saying("fine tune radius"), moved, further,
+                    saying("fine tune velocity"), moved});
+    EXPECT_NEAR(simulator.radius(0), 0.5 + 0.2, 1e-6);  // the x of both moves: 0.1 + 0.1
+    EXPECT_EQ(simulator.radius(1), 0.5f);
+    // The velocity's tuning started with the hand where `further` left it: `moved` is
+    // (-0.1, 0, 0) from there.
+    EXPECT_NEAR(simulator.velocity(0).x, -0.1, 1e-6);
+    EXPECT_NEAR(simulator.velocity(0).y, 0, 1e-6);
+    EXPECT_EQ(simulator.velocity(1), Float3{});
 }
 
 // Move boundary moves the walls as selected objects (the spring's displacement added to their
