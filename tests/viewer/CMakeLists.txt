@@ -1,8 +1,9 @@
 # The viewer's tests read back pixels of frames rendered offscreen by Mesa llvmpipe under a
 # private Xvfb (with_xvfb.sh, used as the tests' launcher for discovery and runs alike).
+find_package(glfw3 3.3 REQUIRED)  # input_test.cpp calls the window's GLFW callbacks
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(viewer_tests ${sources})
-target_link_libraries(viewer_tests PRIVATE viper::viewer viper::simulators GTest::gtest
+target_link_libraries(viewer_tests PRIVATE viper::viewer viper::simulators glfw GTest::gtest
                       GTest::gtest_main)
 target_include_directories(viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 viper_set_warnings(viewer_tests)

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <thread>
 
+#include <GLFW/glfw3.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "libcompute/runtime/error.hpp"
@@ -17,6 +18,7 @@
 #include "viewer/input.hpp"
 #include "viewer/phrase_source.hpp"
 #include "viewer/script_input.hpp"
+#include "viewer_fixture.hpp"
 
 namespace viper {
 namespace {
@@ -358,6 +360,107 @@ TEST(PhraseSource, AcceptedPhrasesGoToTheSessionOthersAreShownOnly) {
     ASSERT_TRUE(failed.has_value());
     EXPECT_EQ(failed->actions.messages, std::vector<std::string>{"speech: microphone lost"});
     EXPECT_FALSE(speech.read(0).has_value());
+}
+
+}  // namespace
+}  // namespace viper
+
+namespace viper {
+namespace {
+
+// The keyboard source fed through the window's real GLFW callbacks (called here as GLFW would
+// call them from glfwPollEvents), read through PolledInput.
+struct KeyboardHarness {
+    GLFWwindow* native = testing::test_window().native();
+    viewer::KeyboardMouse* keyboard = nullptr;
+    std::unique_ptr<viewer::PolledInput> input;
+    GLFWkeyfun key = nullptr;
+    GLFWcharfun character = nullptr;
+    GLFWmousebuttonfun button = nullptr;
+    GLFWcursorposfun cursor = nullptr;
+
+    KeyboardHarness() {
+        auto source = std::make_unique<viewer::KeyboardMouse>(testing::test_window());
+        keyboard = source.get();
+        std::vector<std::unique_ptr<viewer::InputSource>> sources;
+        sources.push_back(std::move(source));
+        input = std::make_unique<viewer::PolledInput>(std::move(sources), 1000);
+        // glfwSet*Callback returns the callback it replaces: the source's.
+        key = glfwSetKeyCallback(native, nullptr);
+        glfwSetKeyCallback(native, key);
+        character = glfwSetCharCallback(native, nullptr);
+        glfwSetCharCallback(native, character);
+        button = glfwSetMouseButtonCallback(native, nullptr);
+        glfwSetMouseButtonCallback(native, button);
+        cursor = glfwSetCursorPosCallback(native, nullptr);
+        glfwSetCursorPosCallback(native, cursor);
+    }
+    void press(int code) { key(native, code, 0, GLFW_PRESS, 0); }
+    void type(const std::string& text) {
+        for (const char c : text)
+            character(native, static_cast<unsigned char>(c));
+    }
+    // Everything the source turns the events into, over a few frames.
+    InputActions collect() {
+        InputActions all;
+        for (int i = 0; i < 50; ++i) {
+            viewer::merge(all, input->poll());
+            std::this_thread::sleep_for(2ms);
+        }
+        return all;
+    }
+};
+
+TEST(KeyboardMouse, TheConsoleTakesTypedTextAndSubmitsItOnEnter) {
+    KeyboardHarness keys;
+    keys.type(":");  // opens the console
+    keys.type("quit");
+    keys.press(GLFW_KEY_Q);  // typed text, not the binding
+    keys.press(GLFW_KEY_BACKSPACE);
+    keys.type("t now");
+    InputActions actions = keys.collect();
+    ASSERT_TRUE(actions.console.has_value());  // the overlay shows the line being typed
+    EXPECT_TRUE(actions.console->open);
+    EXPECT_EQ(actions.console->text, "quit now");
+    EXPECT_FALSE(actions.quit);
+    EXPECT_TRUE(actions.phrases.empty());
+    keys.press(GLFW_KEY_ENTER);
+    actions = keys.collect();
+    EXPECT_EQ(actions.phrases, std::vector<std::string>{"quit now"});
+    ASSERT_TRUE(actions.console.has_value());
+    EXPECT_FALSE(actions.console->open);  // closed again
+    keys.press(GLFW_KEY_ENTER);           // opens it too
+    keys.type("pause");
+    keys.press(GLFW_KEY_ESCAPE);  // cancels: no phrase, no quit
+    keys.press(GLFW_KEY_SPACE);   // closed again: the binding
+    actions = keys.collect();
+    EXPECT_TRUE(actions.phrases.empty());
+    EXPECT_FALSE(actions.quit);
+    EXPECT_TRUE(actions.toggle_pause);
+}
+
+TEST(KeyboardMouse, WithAPointerModeOnADragMovesTheRightHand) {
+    KeyboardHarness keys;
+    int width = 0, height = 0;
+    glfwGetWindowSize(keys.native, &width, &height);
+    keys.input->poll();  // samples the window height
+    keys.cursor(keys.native, 10, 10);
+    InputActions actions = keys.collect();
+    EXPECT_FALSE(actions.body.has_value());
+    keys.input->set_pointer_mode(true);
+    keys.button(keys.native, GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 0);
+    // A quarter of the height right and up: half the reach each way.
+    keys.cursor(keys.native, 10 + 0.25 * height, 10 - 0.25 * height);
+    keys.button(keys.native, GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 0);
+    actions = keys.collect();
+    keys.input->set_pointer_mode(false);
+    ASSERT_TRUE(actions.body.has_value());
+    const steering::TrackedBody rest = steering::rest_pose();
+    EXPECT_NEAR(actions.body->right_hand.x, rest.right_hand.x + 0.5 * steering::kDefaultReach,
+                1e-6);
+    EXPECT_NEAR(actions.body->right_hand.y, rest.right_hand.y + 0.5 * steering::kDefaultReach,
+                1e-6);
+    EXPECT_EQ(actions.orbit_yaw, 0.f);  // the drag did not orbit
 }
 
 }  // namespace
