@@ -77,7 +77,8 @@ TEST(ScriptedSession, SelectsRecoloursTurnsGravityWithTheCameraAndRemoves) {
     const std::string command = std::string(VIPER_BINARY) + " view " + VIPER_SOURCE_DIR +
                                 "/tests/cli/data/small_scene.json --frames 18 --size 320x240 "
                                 "--paused --effects halo --script " +
-                                (dir / "session.jsonl").string() + " > " + log.string() + " 2>&1";
+                                (dir / "session.jsonl").string() + " --record " +
+                                (dir / "commands.jsonl").string() + " > " + log.string() + " 2>&1";
     const int status = std::system(command.c_str());
     const std::string output = read_text(log);
     ASSERT_EQ(status, 0) << output;
@@ -89,6 +90,18 @@ TEST(ScriptedSession, SelectsRecoloursTurnsGravityWithTheCameraAndRemoves) {
     EXPECT_NE(output.find("viewer: Commands (typed or said"), std::string::npos);  // help
     // "exit" at frame 16 ends the run before the 18 frames asked for.
     EXPECT_NE(output.find("viewer: 17 frames"), std::string::npos) << output;
+
+    // The applied commands were recorded for `viper run --replay`, each at step 0 (paused):
+    // the selection, the gravity the camera turned, the removal, in that order.
+    const std::string recorded = read_text(dir / "commands.jsonl");
+    EXPECT_LT(recorded.find("\"viper_command_log\":1"), recorded.find('\n')) << recorded;
+    const auto select = recorded.find("\"select\"");
+    const auto gravity = recorded.find("\"gravity\"");
+    const auto remove = recorded.find("\"remove_selected\"");
+    EXPECT_NE(select, std::string::npos) << recorded;
+    EXPECT_NE(remove, std::string::npos) << recorded;
+    EXPECT_LT(select, gravity);
+    EXPECT_LT(gravity, remove);
 
     // Gravity followed the camera (§6.4): the base gravity (0, -9.81, 0) taken into view space
     // with the fitted camera (yaw 0.6, pitch 0.4), turned back to world space with the orbited

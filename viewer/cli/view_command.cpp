@@ -17,6 +17,8 @@
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/output/atomic_file.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
+#include "libcompute/steering/record.hpp"
+#include "libcompute/steering/session.hpp"
 #include "viewer/input.hpp"
 #include "viewer/script_input.hpp"
 #include "viewer/sky_box.hpp"
@@ -41,6 +43,7 @@ struct ViewOptions : SimulationChoices {
     std::string sky_box;  // directory of six faces (viewer/sky_box.hpp); empty: the built-in sky
     bool paused = false;
     std::string script;  // scripted input (JSON lines, viewer/script_input.hpp)
+    std::string record;  // the applied steering commands (JSON lines, for viper run --replay)
 };
 
 constexpr std::pair<int, int> kDefaultSize{1280, 720};
@@ -136,6 +139,13 @@ void view(const ViewOptions& options) {
     // a fluid, or as spheres of radius h/2 coloured by any attribute (--colour density).
     SimulationPlan plan = plan_simulation(loaded, options);
     std::cerr << "simulation: " << describe(plan) << "\n";
+    // Every steering command applied, with its step: `viper run scene --replay FILE` repeats the
+    // steered run (docs/steering.md).
+    std::unique_ptr<steering::CommandLog> log;
+    if (!options.record.empty()) {
+        log = std::make_unique<steering::CommandLog>(options.record, plan.scene_hash);
+        std::cerr << "steering: recording to " << options.record << "\n";
+    }
     const auto simulation = start_simulation(context, std::move(plan));
     Simulator& simulator = *simulation;
     // Whatever fails while the simulator's thread runs, the thread is stopped and its own
@@ -149,6 +159,8 @@ void view(const ViewOptions& options) {
         std::unique_ptr<viewer::Input> input =
             headless ? std::make_unique<viewer::PolledInput>(std::move(sources))
                      : viewer::make_window_input(window, std::move(sources));
+        steering::Session session(simulator, log.get());
+        viewer_options.session = &session;
         viewer::Viewer live(window, simulator, *input, viewer_options);
         live.run();
         const auto& stats = live.stats();
@@ -204,6 +216,9 @@ void add_view_command(CLI::App& app) {
                      "\"select all spheres\"}, key, hand, orbit, zoom, screenshot, quit; "
                      "docs/viewer.md)")
         ->check(CLI::ExistingFile);
+    command->add_option("--record", options->record,
+                        "Log every applied steering command with its step (JSON lines) for "
+                        "viper run --replay");
     command->callback([options] { view(*options); });
 }
 
