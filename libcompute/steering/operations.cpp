@@ -3,6 +3,7 @@
 #include "libcompute/steering/operations.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iterator>
@@ -73,11 +74,6 @@ std::vector<TypeGroups> by_type(const std::vector<ObjectGroup*>& groups) {
 std::vector<TypeGroups> resolve_type(const std::vector<ObjectGroup*>& groups, std::string_view name,
                                      std::string_view what) {
     auto types = by_type(groups);
-    if (name.empty()) {
-        if (types.empty())
-            throw Error(std::string(what) + ": the data set has no objects of a type that can");
-        return types;
-    }
     const auto lower = [](std::string_view s) {
         std::string out(s);
         for (char& c : out)
@@ -85,6 +81,11 @@ std::vector<TypeGroups> resolve_type(const std::vector<ObjectGroup*>& groups, st
         return out;
     };
     const std::string word = lower(name);
+    if (word.empty() || word == "objects" || word == "object") {  // §6.1: "select all objects"
+        if (types.empty())
+            throw Error(std::string(what) + ": no object type of this data set supports it");
+        return types;
+    }
     std::vector<std::string> valid;
     for (TypeGroups& t : types) {
         if (word == to_string(t.type) || word == plural(t.type))
@@ -131,7 +132,8 @@ std::vector<std::unique_lock<std::recursive_mutex>> lock_all(const ObjectGroup& 
 
 Value modifier_value(const Modify& modify, ElementType type, std::string_view name) {
     const auto& m = modify.modifier;
-    const std::string where = "'" + std::string(name) + "'";
+    std::string where = "'";  // (not "'" + name: GCC 12 -O3 warns -Wrestrict on that)
+    where.append(name).append("'");
     if (m.empty())
         throw Error(std::string(to_string(modify.op)) + " " + where + ": no number given");
     for (double v : m)
@@ -233,13 +235,10 @@ Op effective_op(const Modify& modify, ElementType type) {
 bool finite_after(const Attribute& attribute, Op op, const Value& modifier) {
     Attribute copy = attribute.deep_copy();
     copy.apply(op, modifier, 0, 1);
-    const std::size_t n = component_count(copy.type());
-    for (std::size_t c = 0; c < n; ++c) {
-        const Attribute component = n == 1 ? copy.deep_copy() : copy.view(c);
-        if (!std::isfinite(component.to_scalar(0)))
-            return false;
-    }
-    return true;
+    std::vector<double> components;
+    add_components(copy, 0, components);
+    return std::all_of(components.begin(), components.end(),
+                       [](double c) { return std::isfinite(c); });
 }
 
 void apply_modifier(Attribute& attribute, const Modify& modify, const Value& modifier,
@@ -439,8 +438,29 @@ Applied gravity(DataSet& set, const Gravity& command, OperationState& state) {
     return applied;
 }
 
+// Where remove_objects(indices) moves each object of a group of `size`: it removes in
+// descending order, the last object filling each hole. kGone for the removed ones.
+constexpr std::size_t kGone = static_cast<std::size_t>(-1);
+std::vector<std::size_t> new_indices(std::size_t size, std::vector<std::size_t> removed) {
+    std::vector<std::size_t> at(size);  // at[position] = the old index now there
+    for (std::size_t i = 0; i < size; ++i)
+        at[i] = i;
+    std::sort(removed.rbegin(), removed.rend());
+    for (std::size_t r : removed) {
+        at[r] = at.back();
+        at.pop_back();
+    }
+    std::vector<std::size_t> moved(size, kGone);
+    for (std::size_t p = 0; p < at.size(); ++p)
+        moved[at[p]] = p;
+    return moved;
+}
+
 // §6.6: holes filled from the end (ObjectGroup::remove_objects), so the moved objects' indices
-// change; the caller binds the resized groups again.
+// change; the caller binds the resized groups again. References by index follow: "material"
+// points into the material group (untouched here); LabSphere's sphere attribute "captured"
+// (k + 1: captured by sink k, docs/labsphere.md) follows the sinks, and a sphere whose sink is
+// removed is free again.
 Applied remove_selected(DataSet& set) {
     std::vector<std::pair<ObjectGroup*, std::vector<std::size_t>>> removals;
     for (ObjectGroup* group : selectable_groups(set))
@@ -451,10 +471,27 @@ Applied remove_selected(DataSet& set) {
     Applied applied;
     std::vector<std::string> parts;
     for (auto& [group, indices] : removals) {
-        const auto locks = lock_all(*group);
-        parts.push_back(plural(group->type(), indices.size()));
-        group->remove_objects(indices);
+        const auto moved = group->type() == ObjectType::Sink ? new_indices(group->size(), indices)
+                                                             : std::vector<std::size_t>{};
+        {
+            const auto locks = lock_all(*group);
+            parts.push_back(plural(group->type(), indices.size()));
+            group->remove_objects(indices);
+        }
         applied.resized_groups.push_back(group->name());
+        if (moved.empty())
+            continue;
+        for (ObjectGroup& other : set.groups()) {
+            if (!other.has_attribute("captured") || other.attribute("captured").is_view() ||
+                other.attribute("captured").type() != ElementType::UInt)
+                continue;
+            Attribute& captured = other.attribute("captured");
+            const auto lock = captured.lock();
+            for (std::uint32_t& c : captured.values<std::uint32_t>())
+                if (c > 0 && c - 1 < moved.size())
+                    c = moved[c - 1] == kGone ? 0u : static_cast<std::uint32_t>(moved[c - 1] + 1);
+            captured.mark_all_dirty();
+        }
     }
     applied.reply = "removed " + join_names(parts);
     return applied;

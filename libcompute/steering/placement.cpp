@@ -18,6 +18,7 @@
 #include <optional>
 #include <random>
 #include <unordered_map>
+#include <utility>
 
 #include "libcompute/runtime/data/names.hpp"
 #include "libcompute/runtime/error.hpp"
@@ -29,6 +30,7 @@ namespace {
 
 // The most objects one command adds (a mistyped count must not exhaust the memory).
 constexpr std::uint64_t kMaxAdd = 10'000'000;
+constexpr std::uint64_t kMaxTries = 1'000'000'000;
 // A domain bound beyond this is "unbounded" (the DEM's default is ±1e30).
 constexpr double kUnbounded = 1e29;
 
@@ -131,7 +133,7 @@ Region region(const DataSet& set, const std::vector<Ball>& balls) {
 // (and nothing else) in a hash map, large balls in a list.
 class Grid {
   public:
-    Grid(const std::vector<Ball>& balls, double new_radius) : balls_(balls) {
+    Grid(std::vector<Ball> balls, double new_radius) : balls_(std::move(balls)) {
         double small_max = new_radius;
         for (const Ball& b : balls_)
             if (b.radius <= 4 * new_radius)
@@ -228,6 +230,12 @@ Applied add_objects(DataSet& set, const AddObjects& add) {
     if (add.count > kMaxAdd)
         throw Error("add: at most " + std::to_string(kMaxAdd) + " objects at once (asked for " +
                     std::to_string(add.count) + ")");
+    // A hostile count × max_tries must not keep the simulator thread busy for hours (each try
+    // tests the ~27 cells around it): at most 1e9 tries per command.
+    if (std::max<std::uint64_t>(add.max_tries, 1) > kMaxTries / add.count)
+        throw Error("add: " + std::to_string(add.count) + " objects × " +
+                    std::to_string(add.max_tries) + " tries are more than the " +
+                    std::to_string(kMaxTries) + " tries one command may take");
     std::vector<ObjectGroup*> addable;
     for (ObjectGroup& g : set.groups())
         if (can_add(g) && std::none_of(addable.begin(), addable.end(),
@@ -271,9 +279,7 @@ Applied add_objects(DataSet& set, const AddObjects& add) {
     float largest = 0;
     for (const Plan& p : plans)
         largest = std::max(largest, p.radius);
-    Grid grid(balls, largest);
-    balls.clear();
-    balls.shrink_to_fit();
+    Grid grid(std::move(balls), largest);
 
     std::mt19937_64 engine(add.seed);
     const std::uint32_t tries = std::max<std::uint32_t>(add.max_tries, 1);
