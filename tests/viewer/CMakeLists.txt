@@ -1,8 +1,9 @@
 # The viewer's tests read back pixels of frames rendered offscreen by Mesa llvmpipe under a
 # private Xvfb (with_xvfb.sh, used as the tests' launcher for discovery and runs alike).
+find_package(glfw3 3.3 REQUIRED)  # input_test.cpp calls the window's GLFW callbacks
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(viewer_tests ${sources})
-target_link_libraries(viewer_tests PRIVATE viper::viewer viper::simulators GTest::gtest
+target_link_libraries(viewer_tests PRIVATE viper::viewer viper::simulators glfw GTest::gtest
                       GTest::gtest_main)
 target_include_directories(viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 viper_set_warnings(viewer_tests)
@@ -63,3 +64,15 @@ add_test(NAME viewer.cli_sky_box_without_faces_is_named
                  --sky-box ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(viewer.cli_sky_box_without_faces_is_named PROPERTIES
   PASS_REGULAR_EXPRESSION "no image for the \\+x face \\(px\\); looked for px.png, px.jpg")
+# The scripted steering session (scripted_session_test.cpp) runs `viper view` as a user does.
+add_dependencies(viewer_tests viper)
+target_compile_definitions(viewer_tests PRIVATE VIPER_BINARY="$<TARGET_FILE:viper>"
+                           VIPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A malformed script is refused before anything is loaded, naming the file, line and field.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_script.jsonl
+     "{\"frame\": 1, \"say\": \"start\"}\n{\"frame\": 2, \"hand\": [1, 2]}\n")
+add_test(NAME viewer.cli_bad_script_is_named
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh $<TARGET_FILE:viper> view --frames 1
+                 --script ${CMAKE_CURRENT_BINARY_DIR}/bad_script.jsonl)
+set_tests_properties(viewer.cli_bad_script_is_named PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_script.jsonl:2: 'hand' must be an array of 3 numbers")
