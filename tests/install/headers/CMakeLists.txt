@@ -7,7 +7,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(viper_installed_headers LANGUAGES CXX)
 
-find_package(viper 0.1 REQUIRED COMPONENTS compute integrators broadphase simulators)
+find_package(viper 0.1 REQUIRED COMPONENTS compute integrators broadphase simulators steering)
 set(CMAKE_NO_SYSTEM_FROM_IMPORTED ON)
 
 # The component each folder of headers belongs to (cmake/viperConfig.cmake.in).
@@ -16,6 +16,7 @@ set(component_of_kernels compute)
 set(component_of_integrators integrators)
 set(component_of_broadphase broadphase)
 set(component_of_libcompute/simulators simulators)
+set(component_of_libcompute/steering steering)
 
 file(GLOB_RECURSE headers RELATIVE ${viper_INCLUDE_DIR} ${viper_INCLUDE_DIR}/*.hpp
      ${viper_INCLUDE_DIR}/*.h)
@@ -25,7 +26,8 @@ if(header_count EQUAL 0)
 endif()
 foreach(header IN LISTS headers)
   set(component)
-  foreach(folder libcompute/runtime libcompute/simulators kernels integrators broadphase)
+  foreach(folder libcompute/runtime libcompute/simulators libcompute/steering kernels integrators
+                 broadphase)
     if(header MATCHES "^${folder}/")
       set(component ${component_of_${folder}})
     endif()
@@ -39,7 +41,7 @@ foreach(header IN LISTS headers)
   list(APPEND units_${component} ${unit})
 endforeach()
 
-foreach(component compute integrators broadphase simulators)
+foreach(component compute integrators broadphase simulators steering)
   add_library(headers_of_${component} OBJECT ${units_${component}})
   target_link_libraries(headers_of_${component} PRIVATE viper::${component})
   # Parsing is what is tested: no code generation (a cold build of 64 headers took 3 minutes
