@@ -7,3 +7,4 @@ viper_add_library(viper_steering EXPORT_NAME steering
   FOLDERS ${CMAKE_CURRENT_SOURCE_DIR}
   PUBLIC_LIBS viper::compute
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
+add_subdirectory(speech)
