@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -28,8 +29,10 @@ namespace {
 thread_local std::string error_line;   // the message being assembled (it comes in pieces)
 thread_local std::string last_errors;  // the errors since clear_errors()
 
+bool log_everything = false;  // VIPER_SPEECH_LOG=1: PocketSphinx's whole log, for tuning
+
 void log_callback(void*, err_lvl_t level, const char* format, ...) {
-    if (level < ERR_ERROR) {
+    if (level < ERR_ERROR && !log_everything) {
         return;
     }
     std::array<char, 1024> buffer{};
@@ -41,6 +44,10 @@ void log_callback(void*, err_lvl_t level, const char* format, ...) {
     if (!error_line.empty() && error_line.back() == '\n') {
         std::fprintf(stderr, "pocketsphinx: %s", error_line.c_str());
         error_line.pop_back();
+        if (level < ERR_ERROR) {
+            error_line.clear();
+            return;
+        }
         last_errors += (last_errors.empty() ? "" : "; ") + error_line;
         error_line.clear();
     }
@@ -49,6 +56,8 @@ void log_callback(void*, err_lvl_t level, const char* format, ...) {
 void quiet_logging() {
     static std::once_flag once;
     std::call_once(once, [] {
+        const char* everything = std::getenv("VIPER_SPEECH_LOG");
+        log_everything = everything && std::string_view(everything) == "1";
         err_set_logfp(nullptr);  // also the configuration dump of cmd_ln_parse_r
         err_set_callback(log_callback, nullptr);
     });
@@ -154,7 +163,9 @@ std::optional<std::string> spelled(const std::string& word) {
 
 // The tuned settings (docs/speech.md, "Tuning"), before the caller's RecogniserOptions::arguments.
 const std::vector<std::pair<std::string, std::string>> kTunedArguments = {
-    {"-bestpath", "yes"},  // the lattice that ps_get_prob's posterior is computed on
+    // No lattice pass: the grammar search's lattice adds time, not accuracy (same 50 of 65
+    // espeak phrases with and without it), and its posterior is not used (see result()).
+    {"-bestpath", "no"},
 };
 
 double utterance_seconds(std::size_t samples) {
@@ -199,9 +210,15 @@ struct Recogniser::Impl {
         if (const char* hypothesis = ps_get_hyp(decoder, &score)) {
             recognition.text = hypothesis;
         }
-        const std::int32_t probability = ps_get_prob(decoder);
+        // PocketSphinx's lattice posterior (ps_get_prob) is always 1 for a grammar search, so
+        // the confidence is the best path's acoustic score per frame: senone scores are
+        // normalised to the frame's best, so a path that fits the sound scores near 0 and one
+        // forced onto other words far below. Mapped onto 0..1 by exp(score per frame / 50):
+        // espeak's in-grammar phrases give 0.4..0.75, out-of-grammar speech 0.33..0.42
+        // (docs/speech.md, "Confidence").
+        const double per_frame = double(score) / std::max(1, ps_get_n_frames(decoder));
         recognition.confidence =
-            std::clamp(logmath_exp(ps_get_logmath(decoder), probability), 0.0, 1.0);
+            recognition.text.empty() ? 0.0 : std::clamp(std::exp(per_frame / 50.0), 0.0, 1.0);
         recognition.accepted =
             !recognition.text.empty() && recognition.confidence >= options.threshold;
         return recognition;
@@ -224,12 +241,16 @@ Recogniser::Recogniser(std::string_view jsgf, RecogniserOptions options)
         throw SpeechError("speech: no pronunciation dictionary at " + o.dictionary.string() +
                           " (Debian package pocketsphinx-en-us)");
     }
+    // The tuned settings, each replaced by the caller's of the same name.
+    std::vector<std::pair<std::string, std::string>> settings = kTunedArguments;
+    for (const auto& [name, value] : o.arguments) {
+        std::erase_if(settings, [&](const auto& setting) { return setting.first == name; });
+        settings.emplace_back(name, value);
+    }
     std::vector<std::string> arguments = {"-hmm", o.model.string(), "-dict", o.dictionary.string()};
-    for (const auto* list : {&kTunedArguments, &o.arguments}) {
-        for (const auto& [name, value] : *list) {
-            arguments.push_back(name);
-            arguments.push_back(value);
-        }
+    for (const auto& [name, value] : settings) {
+        arguments.push_back(name);
+        arguments.push_back(value);
     }
     std::vector<char*> argv;
     for (std::string& argument : arguments) {

@@ -41,7 +41,7 @@ struct SpeechError : std::runtime_error {
 
 struct Recognition {
     std::string text;       // the words heard, one space between them; empty: nothing in grammar
-    double confidence = 0;  // the posterior probability of `text` in the lattice, 0..1
+    double confidence = 0;  // how well `text` fits the sound, 0..1 (speech.cpp, docs/speech.md)
     bool accepted = false;  // text not empty and confidence >= RecogniserOptions::threshold
     std::string error;      // set instead of text when an input failed (a bad file, a lost device)
     double seconds = 0;     // the utterance's length
@@ -50,7 +50,7 @@ struct Recognition {
 struct RecogniserOptions {
     std::filesystem::path model = "/usr/share/pocketsphinx/model/en-us/en-us";
     std::filesystem::path dictionary = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
-    double threshold = 0.5;  // below: shown, not applied
+    double threshold = 0.4;  // below: shown, not applied
     // Further PocketSphinx options ("-beam", "1e-60"), after the tuned defaults of speech.cpp.
     std::vector<std::pair<std::string, std::string>> arguments;
 };
