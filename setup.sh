@@ -21,9 +21,11 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libglfw3-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
   libglew-dev libstb-dev libgl-dev libgl1-mesa-dri xvfb xauth
+  libpocketsphinx-dev pocketsphinx-en-us
 )
-# ... and only the test command: the pyopencl worked example (docs/kernels.md) and the fuzzers.
-TEST_PACKAGES=(python3-pyopencl clang libclang-rt-14-dev)
+# ... and only the test command: the pyopencl worked example (docs/kernels.md), the fuzzers, and
+# the voice that speaks the speech test's commands (docs/speech.md).
+TEST_PACKAGES=(python3-pyopencl clang libclang-rt-14-dev espeak-ng sox)
 
 # install_deps PACKAGE...: apt-get install those not installed yet.
 install_deps() {
