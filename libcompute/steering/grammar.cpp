@@ -1,5 +1,6 @@
-// grammar.cpp — the one grammar of the command language (thesis §5.3, §6) and everything made
-// from it: parse(), jsgf(), help_text() and grammar_markdown().
+// grammar.cpp — the one grammar of the command language (thesis §5.3, §6) from which parse(),
+// jsgf(), help_text() and grammar_markdown() are all made (language_parse.cpp,
+// language_print.cpp).
 //
 // The grammar is data: kRules and kForms below are patterns in a small notation,
 //   word          a literal word            word:tag   a literal that marks the match with `tag`
@@ -14,6 +15,8 @@
 // hands the tags and slot captures to the form's builder, which resolves names against the
 // Vocabulary and checks them against the data model's types. The JSGF text and the help are
 // the same patterns printed, so the recogniser hears exactly the phrases the parser reads.
+#include "libcompute/steering/grammar.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -23,28 +26,12 @@
 #include <string>
 #include <utility>
 
-#include "libcompute/steering/language.hpp"
-#include "libcompute/steering/language_detail.hpp"
-
-namespace viper::steering {
+namespace viper::steering::detail {
 namespace {
-
-using detail::join;
-using detail::Token;
 
 // ---------------------------------------------------------------------------------------------
 // The grammar
 // ---------------------------------------------------------------------------------------------
-
-struct Match;
-struct Context;
-using Builder = bool (*)(const Match&, Context&, Command&);
-
-struct RuleText {
-    std::string_view name;  // also the JSGF rule name: lowercase letters only
-    std::string_view pattern;
-    std::string_view meaning;  // for help and docs
-};
 
 // Parts shared by several forms.
 constexpr RuleText kRules[] = {
@@ -61,14 +48,6 @@ constexpr RuleText kRules[] = {
     {"filter", "(with | whose | where) <property> <comparison> <number>",
      "vectors compare by magnitude unless a component is named"},
     {"amount", "<number> [percent:percent]", "a modifier; p percent scales by (1 ± p/100)"},
-};
-
-struct FormText {
-    std::string_view id;  // also the JSGF rule name
-    std::string_view pattern;
-    std::string_view example;
-    std::string_view meaning;
-    Builder build;
 };
 
 // Builders (defined below the matcher).
@@ -126,10 +105,11 @@ constexpr FormText kForms[] = {
      "SwitchDataSet by name", build_switch_to},
     {"selectnone", "select (none | nothing) | #deselect [all | everything] | clear [the] selection",
      "select none", "SelectNone: clear the selection", build_select_none},
-    {"selectall", "select (all | everything)", "select all",
+    {"selectall", "select (all:objects | everything:objects)", "select all",
      "Select every object of every selectable type", build_select_all},
     {"select",
-     "select [all:all | every:all | <count> [random:random]] [of] [the] (<selectable> | "
+     "select [all:all | every:all | [the] [first] <count> [random:random]] [of] [the] "
+     "(<selectable> | "
      "objects:objects | everything:objects) [<filter>]",
      "select sixteen of the spheres with radius larger than zero point one",
      "Select the first n (or n random, or all) matching objects; \"objects\" spreads the count "
@@ -153,8 +133,8 @@ constexpr FormText kForms[] = {
     {"subtract", "subtract <amount> from <thing>", "subtract one from gravity dot y",
      "Modify: v = v − m", build_subtract},
     {"addobjects",
-     "add (a:one | an:one | <count>) [more | new] (<addable> | objects:objects) [with at most "
-     "<count:tries> tries]",
+     "add (a:one | an:one | <count>) [more | new] (<addable> | objects:objects | object:objects) "
+     "[with at most <count:tries> tries]",
      "add ten spheres",
      "AddObjects at random positions in the domain (after the tries: the least intersecting "
      "one); \"objects\" spreads them over the types that can be added",
@@ -194,41 +174,6 @@ constexpr FormText kForms[] = {
 // ---------------------------------------------------------------------------------------------
 // Patterns, compiled once
 // ---------------------------------------------------------------------------------------------
-
-enum class SlotKind : std::uint8_t {
-    Number,
-    Count,
-    Vector,
-    Selectable,
-    Addable,
-    Target,
-    Attribute,
-    DataSet
-};
-struct SlotInfo {
-    std::string_view name;
-    SlotKind kind;
-    std::string_view shown;  // in help
-};
-constexpr SlotInfo kSlots[] = {
-    {"number", SlotKind::Number, "<number>"},
-    {"count", SlotKind::Count, "<count>"},
-    {"vector", SlotKind::Vector, "<x, y[, z[, w]]>"},
-    {"selectable", SlotKind::Selectable, "<type>"},
-    {"addable", SlotKind::Addable, "<type>"},
-    {"target", SlotKind::Target, "<name>"},
-    {"attribute", SlotKind::Attribute, "<name>"},
-    {"dataset", SlotKind::DataSet, "<data set>"},
-};
-
-struct Node {
-    enum class Kind : std::uint8_t { Word, Seq, Alt, Opt, Rule, Slot } kind = Kind::Seq;
-    std::string text;  // Word: the word; Slot: the capture name
-    std::string tag;   // Word: its tag
-    bool typed_only = false;
-    std::size_t index = 0;  // Rule: into kRules; Slot: into kSlots
-    std::vector<Node> children;
-};
 
 Node make(Node::Kind kind) {
     Node n;
@@ -341,13 +286,11 @@ class PatternReader {
     std::size_t pos_ = 0;
 };
 
-struct Grammar {
-    std::vector<Node> rules;  // as kRules
-    std::vector<Node> forms;  // as kForms
-};
+}  // namespace
+
 const Grammar& grammar() {
     static const Grammar g = [] {
-        Grammar out;
+        Grammar out{kRules, kForms, {}, {}};
         for (const RuleText& r : kRules)
             out.rules.push_back(PatternReader(r.pattern).read());
         for (const FormText& f : kForms)
@@ -357,328 +300,8 @@ const Grammar& grammar() {
     return g;
 }
 
-// ---------------------------------------------------------------------------------------------
-// The words of a vocabulary, as the parser matches them
-// ---------------------------------------------------------------------------------------------
-
-struct Named {
-    std::string key;
-    std::vector<std::string> forms;  // every form the parser accepts, as joined words
-    ElementType type = ElementType::Float;
-};
-std::vector<std::string> forms_of(const Word& word) {
-    std::vector<std::string> forms{join(detail::name_words(word.key))};
-    for (const std::string& s : word.spoken)
-        forms.push_back(join(detail::name_words(s)));
-    return forms;
-}
-struct TypeEntry {
-    std::string name;
-    std::string shown;  // "spheres", "sph particles"
-    std::vector<std::string> forms;
-    bool selectable = false;
-    bool can_add = false;
-    std::vector<Named> attributes;
-};
-struct Lexicon {
-    std::vector<TypeEntry> types;
-    std::vector<Named> parameters, materials, data_sets;
-    // The forms each name slot may match (several entries may share a form).
-    std::vector<std::string> slot_forms[std::size(kSlots)];
-
-    explicit Lexicon(const Vocabulary& words) {
-        for (const Vocabulary::Type& t : words.types) {
-            TypeEntry entry;
-            entry.name = t.name;
-            const std::string key = join(detail::name_words(t.name));
-            entry.shown = detail::plural(key);
-            entry.forms = {entry.shown, key};  // the plural first: "did you mean spheres?"
-            for (const std::string& f : detail::type_forms(t.name))
-                entry.forms.push_back(f);
-            entry.can_add = t.can_add;
-            for (const Word& w : t.attributes) {
-                entry.attributes.push_back({w.key, forms_of(w), w.type});
-                if (w.key == "selected")
-                    entry.selectable = true;
-            }
-            types.push_back(std::move(entry));
-        }
-        for (const Word& w : words.parameters)
-            parameters.push_back({w.key, forms_of(w), w.type});
-        for (const Word& w : words.material_attributes)
-            materials.push_back({w.key, forms_of(w), w.type});
-        for (const std::string& name : words.data_sets) {
-            const std::string form = join(detail::name_words(name));
-            if (!form.empty())
-                data_sets.push_back({name, {form}, ElementType::UInt});
-        }
-        const auto add = [&](SlotKind kind, const std::vector<std::string>& forms) {
-            auto& list = slot_forms[static_cast<std::size_t>(kind)];
-            list.insert(list.end(), forms.begin(), forms.end());
-        };
-        for (const TypeEntry& t : types) {
-            if (t.selectable)
-                add(SlotKind::Selectable, t.forms);
-            if (t.can_add)
-                add(SlotKind::Addable, t.forms);
-            for (const Named& a : t.attributes) {
-                add(SlotKind::Target, a.forms);
-                add(SlotKind::Attribute, a.forms);
-            }
-        }
-        for (const Named& p : parameters)
-            add(SlotKind::Target, p.forms);
-        for (const Named& m : materials) {
-            add(SlotKind::Target, m.forms);
-            add(SlotKind::Attribute, m.forms);
-        }
-        for (const Named& d : data_sets)
-            add(SlotKind::DataSet, d.forms);
-        for (auto& list : slot_forms) {
-            std::sort(list.begin(), list.end());
-            list.erase(std::unique(list.begin(), list.end()), list.end());
-        }
-    }
-};
-
-// How far a misspelt name may be from a known one to still be read as that name (and answered
-// with "did you mean"): none for the shortest names, then about one edit in four letters.
-std::size_t tolerance(std::size_t length) {
-    return length <= 3 ? 0 : length <= 5 ? 1 : length <= 9 ? 2 : 3;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Matching
-// ---------------------------------------------------------------------------------------------
-
-struct Capture {
-    std::string name;
-    std::size_t begin = 0, end = 0;
-    std::vector<double> numbers;
-};
-struct Match {
-    const std::vector<Token>* tokens = nullptr;
-    std::vector<std::string_view> tags;
-    std::vector<Capture> captures;
-
-    bool has(std::string_view tag) const {
-        return std::find(tags.begin(), tags.end(), tag) != tags.end();
-    }
-    const Capture* capture(std::string_view name) const {
-        for (const Capture& c : captures)
-            if (c.name == name)
-                return &c;
-        return nullptr;
-    }
-    std::string text(const Capture& c) const {
-        std::string out;
-        for (std::size_t i = c.begin; i < c.end; ++i) {
-            if (!out.empty() && (*tokens)[i].text != "comma")
-                out += ' ';
-            out += (*tokens)[i].text == "comma" ? "," : (*tokens)[i].text;
-        }
-        return out;
-    }
-};
-
-struct Context {
-    const Vocabulary& words;
-    const Lexicon& lexicon;
-    ParseOptions options;
-    std::string error;
-};
-
-// A non-owning callable reference for the matcher's continuations.
-class Continuation {
-  public:
-    template <class F>
-    Continuation(F& f)  // NOLINT: implicit by design
-        : object_(&f), call_([](void* o, std::size_t p) { return (*static_cast<F*>(o))(p); }) {}
-    bool operator()(std::size_t pos) const { return call_(object_, pos); }
-
-  private:
-    void* object_;
-    bool (*call_)(void*, std::size_t);
-};
-
-class Matcher {
-  public:
-    Matcher(const std::vector<Token>& tokens, const Lexicon& lexicon)
-        : tokens_(tokens), lexicon_(lexicon) {
-        match_.tokens = &tokens;
-    }
-
-    // Enumerates every way `node` matches from `pos`; stops when `next` returns true.
-    bool node(const Node& n, std::size_t pos, Continuation next) {
-        switch (n.kind) {
-            case Node::Kind::Word:
-                if (pos < tokens_.size() && !tokens_[pos].number && tokens_[pos].text == n.text) {
-                    if (!n.tag.empty())
-                        match_.tags.push_back(n.tag);
-                    const bool done = next(pos + 1);
-                    if (!n.tag.empty())
-                        match_.tags.pop_back();
-                    return done;
-                }
-                expect(pos, n.text);
-                return false;
-            case Node::Kind::Seq:
-                return sequence(n.children, 0, pos, next);
-            case Node::Kind::Alt:
-                for (const Node& child : n.children)
-                    if (node(child, pos, next))
-                        return true;
-                return false;
-            case Node::Kind::Opt:
-                return node(n.children.front(), pos, next) || next(pos);
-            case Node::Kind::Rule:
-                return node(grammar().rules[n.index], pos, next);
-            case Node::Kind::Slot:
-                return slot(n, pos, next);
-        }
-        return false;
-    }
-
-    Match& match() { return match_; }
-    std::size_t furthest() const { return furthest_; }
-    const std::vector<std::string>& expected() const { return expected_; }
-    void expect(std::size_t pos, const std::string& what) {
-        if (pos > furthest_) {
-            furthest_ = pos;
-            expected_.clear();
-        }
-        if (pos == furthest_ &&
-            std::find(expected_.begin(), expected_.end(), what) == expected_.end())
-            expected_.push_back(what);
-    }
-
-  private:
-    bool sequence(const std::vector<Node>& items, std::size_t i, std::size_t pos,
-                  Continuation next) {
-        if (i == items.size())
-            return next(pos);
-        auto rest = [&](std::size_t p) { return sequence(items, i + 1, p, next); };
-        return node(items[i], pos, rest);
-    }
-
-    bool with_capture(const Node& n, std::size_t begin, std::size_t end,
-                      std::vector<double> numbers, Continuation next) {
-        match_.captures.push_back({n.text, begin, end, std::move(numbers)});
-        const bool done = next(end);
-        match_.captures.pop_back();
-        return done;
-    }
-
-    // The numbers that start at `pos`, longest first: one token in digits, or number words.
-    std::vector<std::pair<std::size_t, double>> numbers_at(std::size_t pos) const {
-        std::vector<std::pair<std::size_t, double>> out;
-        if (pos >= tokens_.size())
-            return out;
-        if (tokens_[pos].number) {
-            out.emplace_back(pos + 1, *tokens_[pos].number);
-            return out;
-        }
-        std::size_t run = pos;
-        while (run < tokens_.size() && !tokens_[run].number &&
-               detail::is_number_word(tokens_[run].text))
-            ++run;
-        if (run == pos)
-            return out;
-        words_.clear();
-        for (const Token& t : tokens_)
-            words_.push_back(t.text);
-        for (std::size_t end = run; end > pos; --end)
-            if (const auto value = detail::number_from_words(words_, pos, end))
-                out.emplace_back(end, *value);
-        return out;
-    }
-
-    bool vector_from(const Node& n, std::size_t begin, std::size_t pos,
-                     std::vector<double>& numbers, Continuation next) {
-        for (const auto& [end, value] : numbers_at(pos)) {
-            numbers.push_back(value);
-            if (numbers.size() < 4 && end < tokens_.size() && tokens_[end].text == "comma" &&
-                vector_from(n, begin, end + 1, numbers, next))
-                return true;
-            if (numbers.size() >= 2 && with_capture(n, begin, end, numbers, next))
-                return true;
-            numbers.pop_back();
-        }
-        return false;
-    }
-
-    bool slot(const Node& n, std::size_t pos, Continuation next) {
-        const SlotInfo& info = kSlots[n.index];
-        switch (info.kind) {
-            case SlotKind::Number:
-            case SlotKind::Count: {
-                const auto found = numbers_at(pos);
-                if (found.empty())
-                    expect(pos, info.kind == SlotKind::Count ? "a count" : "a number");
-                for (const auto& [end, value] : found)
-                    if (with_capture(n, pos, end, {value}, next))
-                        return true;
-                return false;
-            }
-            case SlotKind::Vector: {
-                std::vector<double> numbers;
-                if (vector_from(n, pos, pos, numbers, next))
-                    return true;
-                expect(pos, "numbers with commas");
-                return false;
-            }
-            default:
-                return name_slot(n, info, pos, next);
-        }
-    }
-
-    // Spans that are a known name (longest first), then spans close to one (for "did you
-    // mean"); the builder resolves and checks them.
-    bool name_slot(const Node& n, const SlotInfo& info, std::size_t pos, Continuation next) {
-        const auto& forms = lexicon_.slot_forms[static_cast<std::size_t>(info.kind)];
-        constexpr std::size_t kLongest = 6;
-        std::vector<std::pair<std::size_t, bool>> spans;  // end, exact
-        std::string span;
-        for (std::size_t end = pos; end < tokens_.size() && end - pos < kLongest; ++end) {
-            if (tokens_[end].number || tokens_[end].text == "comma")
-                break;
-            if (!span.empty())
-                span += ' ';
-            span += tokens_[end].text;
-            const bool exact = std::binary_search(forms.begin(), forms.end(), span);
-            bool near = false;
-            if (!exact)
-                for (const std::string& f : forms)
-                    if (detail::edit_distance(span, f) <= tolerance(f.size())) {
-                        near = true;
-                        break;
-                    }
-            if (exact || near)
-                spans.emplace_back(end + 1, exact);
-        }
-        std::stable_sort(spans.begin(), spans.end(), [](const auto& a, const auto& b) {
-            return a.second != b.second ? a.second : a.second && a.first > b.first;
-        });
-        for (const auto& [end, exact] : spans)
-            if (with_capture(n, pos, end, {}, next))
-                return true;
-        if (spans.empty())
-            expect(pos, slot_description(info.kind));
-        return false;
-    }
-
-    std::string slot_description(SlotKind kind) const;
-
-    const std::vector<Token>& tokens_;
-    const Lexicon& lexicon_;
-    Match match_;
-    std::size_t furthest_ = 0;
-    std::vector<std::string> expected_;
-    mutable std::vector<std::string> words_;
-};
-
-// "a, b, c, d, e, ..." of at most five names.
-std::string list_of(const std::vector<std::string>& names, std::size_t most = 5) {
+// ---- message helpers ----
+std::string list_of(const std::vector<std::string>& names, std::size_t most) {
     if (names.empty())
         return "none";
     std::vector<std::string> shown(
@@ -698,6 +321,9 @@ std::string key_form(const std::string& key) {
     return join(detail::name_words(key));
 }
 // "float3", "uint": the element type as the messages name it.
+std::string with_article(const std::string& noun) {
+    return (noun == "int" ? "an " : "a ") + noun;
+}
 std::string type_name(ElementType type) {
     std::string out(to_string(type));
     for (char& c : out)
@@ -705,37 +331,7 @@ std::string type_name(ElementType type) {
     return out;
 }
 
-std::string Matcher::slot_description(SlotKind kind) const {
-    std::vector<std::string> names;
-    switch (kind) {
-        case SlotKind::Selectable:
-        case SlotKind::Addable:
-            for (const TypeEntry& t : lexicon_.types)
-                if (kind == SlotKind::Selectable ? t.selectable : t.can_add)
-                    names.push_back(t.shown);
-            return "an object type (" + list_of(names) + ")";
-        case SlotKind::Target:
-            for (const Named& p : lexicon_.parameters)
-                names.push_back(key_form(p.key));
-            for (const TypeEntry& t : lexicon_.types)
-                for (const Named& a : t.attributes)
-                    names.push_back(key_form(a.key));
-            return "a parameter or attribute (" + list_of(unique_in_order(names)) + ")";
-        case SlotKind::Attribute:
-            for (const TypeEntry& t : lexicon_.types)
-                for (const Named& a : t.attributes)
-                    names.push_back(key_form(a.key));
-            for (const Named& m : lexicon_.materials)
-                names.push_back(key_form(m.key));
-            return "an attribute (" + list_of(unique_in_order(names)) + ")";
-        case SlotKind::DataSet:
-            for (const Named& d : lexicon_.data_sets)
-                names.push_back(d.key);
-            return "a data set (" + list_of(names) + ")";
-        default:
-            return "a number";
-    }
-}
+namespace {
 
 // ---------------------------------------------------------------------------------------------
 // Builders: resolve names, check types
@@ -777,7 +373,7 @@ void add_candidates(std::vector<std::pair<std::string, std::string>>& out,
                     const std::vector<Named>& names) {
     for (const Named& n : names)
         for (const std::string& f : n.forms)
-            out.emplace_back(f, key_form(n.key));
+            out.emplace_back(f, n.forms.front());
 }
 const Named* find(const std::vector<Named>& names, const std::string& form) {
     for (const Named& n : names)
@@ -804,17 +400,21 @@ int component_of(const Match& m) {
     return -1;
 }
 
+std::vector<std::string> vector_names(const std::vector<const std::vector<Named>*>& lists);
+
+// The component named in the match ("dot y") applied to r; the names of vectors in `searched`
+// are the valid ones when the value is no vector.
 bool apply_component(const Match& m, Context& ctx, Resolved& r,
-                     const std::vector<std::string>& vector_names) {
+                     const std::vector<const std::vector<Named>*>& searched) {
     r.component = component_of(m);
     r.name = r.key;
     if (r.component < 0)
         return true;
     const char letter = "xyzw"[r.component];
     if (!is_vector(r.type)) {
-        ctx.error = "'dot " + std::string(1, letter) + "' on " + r.shown + ", a " +
-                    type_name(r.type) + "; only vectors have components (" + list_of(vector_names) +
-                    ")";
+        ctx.error = "'dot " + std::string(1, letter) + "' on " + r.shown + ", " +
+                    with_article(type_name(r.type)) + "; only vectors have components (" +
+                    list_of(vector_names(searched)) + ")";
         return false;
     }
     const std::size_t count = component_count(r.type);
@@ -822,11 +422,12 @@ bool apply_component(const Match& m, Context& ctx, Resolved& r,
         std::string letters;
         for (std::size_t i = 0; i < count; ++i)
             letters += (i == 0 ? "" : i + 1 == count ? " and " : ", ") + std::string(1, "xyzw"[i]);
-        ctx.error = "'dot " + std::string(1, letter) + "' on " + r.shown + ", a " +
-                    type_name(r.type) + "; its components are " + letters;
+        ctx.error = "'dot " + std::string(1, letter) + "' on " + r.shown + ", " +
+                    with_article(type_name(r.type)) + "; its components are " + letters;
         return false;
     }
     r.name = r.key + "." + letter;
+    r.shown += std::string(" dot ") + letter;
     r.type = component_type(r.type);
     return true;
 }
@@ -836,7 +437,7 @@ std::vector<std::string> vector_names(const std::vector<const std::vector<Named>
     for (const auto* list : lists)
         for (const Named& n : *list)
             if (is_vector(n.type))
-                out.push_back(key_form(n.key));
+                out.push_back(n.forms.front());
     return unique_in_order(out);
 }
 
@@ -887,9 +488,9 @@ bool resolve_thing(const Match& m, Context& ctx, Resolved& r) {
         }
     }
     r.key = found->key;
-    r.shown = key_form(found->key);
+    r.shown = found->forms.front();
     r.type = found->type;
-    return apply_component(m, ctx, r, vector_names(searched));
+    return apply_component(m, ctx, r, searched);
 }
 
 // <property> of objects of `type` (empty: of any present type; `selectable_only` for filters).
@@ -934,9 +535,9 @@ bool resolve_property(const Match& m, Context& ctx, const std::string& type, boo
         }
     }
     r.key = found->key;
-    r.shown = key_form(found->key);
+    r.shown = found->forms.front();
     r.type = found->type;
-    return apply_component(m, ctx, r, vector_names(searched));
+    return apply_component(m, ctx, r, searched);
 }
 
 // An object type (or "objects": empty) that can be selected / added.
@@ -961,7 +562,7 @@ bool resolve_type(const Match& m, Context& ctx, bool for_add, std::string& type)
         if (std::find(t.forms.begin(), t.forms.end(), word) == t.forms.end())
             continue;
         if (!able(t)) {
-            ctx.error = t.shown +
+            ctx.error = word +
                         (for_add ? " cannot be added; add " : " cannot be selected; select ") +
                         (able_names.empty() ? "nothing here" : list_of(able_names) + " or objects");
             return false;
@@ -987,7 +588,8 @@ bool whole(const Match& m, Context& ctx, const Capture& c, const char* what, dou
     const double v = c.numbers.front();
     if (v != std::floor(v) || v < low || v > high) {
         ctx.error = "'" + m.text(c) + "' does not fit " + what + "; give a whole number from " +
-                    detail::digits(low) + " to " + detail::digits(high);
+                    std::to_string(static_cast<std::uint64_t>(low)) + " to " +
+                    std::to_string(static_cast<std::uint64_t>(high));
         return false;
     }
     out = static_cast<std::uint64_t>(v);
@@ -1027,14 +629,16 @@ bool build_switch_next(const Match&, Context&, Command& out) {
     return true;
 }
 bool build_switch_to(const Match& m, Context& ctx, Command& out) {
-    const std::string word = m.text(*m.capture("dataset"));
+    const Capture& c = *m.capture("dataset");
+    const std::string word = data_set_words(*m.tokens, c.begin, c.end);
     if (const Named* d = find(ctx.lexicon.data_sets, word)) {
         out = SwitchDataSet{d->key};
         return true;
     }
     std::vector<std::pair<std::string, std::string>> candidates;
     for (const Named& d : ctx.lexicon.data_sets)
-        candidates.emplace_back(d.forms.front(), d.key);
+        candidates.emplace_back(d.forms.front(),
+                                d.key.find(',') == std::string::npos ? d.key : "'" + d.key + "'");
     ctx.error = unknown("data set", word, candidates);
     return false;
 }
@@ -1043,10 +647,8 @@ bool build_select_none(const Match&, Context&, Command& out) {
     return true;
 }
 bool build_select_all(const Match& m, Context& ctx, Command& out) {
-    std::string type;
-    Match objects = m;
-    objects.tags.push_back("objects");
-    if (!resolve_type(objects, ctx, false, type))
+    std::string type;  // "objects": every selectable type
+    if (!resolve_type(m, ctx, false, type))
         return false;
     out = Select{};
     return true;
@@ -1095,7 +697,7 @@ bool modify(const Match& m, Context& ctx, Op op, std::vector<double> modifier, C
     }
     const std::string text = value ? m.text(*value) : detail::digits(modifier.front());
     const std::string fits =
-        "'" + text + "' does not fit " + r.shown + ", a " + type_name(r.type) + "; ";
+        "'" + text + "' does not fit " + r.shown + ", " + with_article(type_name(r.type)) + "; ";
     const std::size_t components = component_count(r.type);
     if (modifier.size() > 1 && modifier.size() != components) {
         ctx.error = fits + (components == 1 ? "give one number"
@@ -1260,7 +862,7 @@ bool build_fine_tune(const Match& m, Context& ctx, Command& out) {
         return false;
     }
     if (component_type(r.type) != ElementType::Float) {
-        ctx.error = "'" + r.shown + "' is a " + type_name(r.type) +
+        ctx.error = "'" + r.shown + "' is " + with_article(type_name(r.type)) +
                     "; fine tune needs a float value or vector";
         return false;
     }
@@ -1279,366 +881,5 @@ bool build_stop(const Match&, Context&, Command& out) {
     return true;
 }
 
-// ---------------------------------------------------------------------------------------------
-// Printing the grammar: JSGF and help
-// ---------------------------------------------------------------------------------------------
-
-// The pattern as help shows it (tags and '#' dropped, slots by what they stand for).
-std::string shown(const Node& n, bool top = true) {
-    switch (n.kind) {
-        case Node::Kind::Word:
-            return n.text;
-        case Node::Kind::Seq: {
-            std::string out;
-            for (const Node& c : n.children)
-                out += (out.empty() ? "" : " ") + shown(c, false);
-            return out;
-        }
-        case Node::Kind::Alt: {
-            std::string out;
-            for (const Node& c : n.children)
-                out += (out.empty() ? "" : " | ") + shown(c, false);
-            return top ? out : "(" + out + ")";
-        }
-        case Node::Kind::Opt:
-            return "[" + shown(n.children.front(), true) + "]";
-        case Node::Kind::Rule:
-            return "<" + n.text + ">";
-        case Node::Kind::Slot:
-            return std::string(kSlots[n.index].shown);
-    }
-    return "";
-}
-
-// JSGF words: lowercase letters only (the recogniser's dictionary has no others).
-bool speakable(const std::string& form) {
-    if (form.empty())
-        return false;
-    return std::all_of(form.begin(), form.end(),
-                       [](char c) { return (c >= 'a' && c <= 'z') || c == ' '; });
-}
-
-struct JsgfWriter {
-    std::vector<std::string> slot_alternatives[std::size(kSlots)];
-
-    explicit JsgfWriter(const Vocabulary& words) {
-        const auto add = [&](SlotKind kind, const std::string& form) {
-            auto& list = slot_alternatives[static_cast<std::size_t>(kind)];
-            if (speakable(form) && std::find(list.begin(), list.end(), form) == list.end())
-                list.push_back(form);
-        };
-        const auto spoken = [](const Word& w) {
-            std::vector<std::string> forms;
-            for (const std::string& s : w.spoken)
-                forms.push_back(join(detail::name_words(s)));
-            if (forms.empty())
-                forms.push_back(join(detail::name_words(w.key)));
-            return forms;
-        };
-        for (const Vocabulary::Type& t : words.types) {
-            const bool selectable = std::any_of(t.attributes.begin(), t.attributes.end(),
-                                                [](const Word& w) { return w.key == "selected"; });
-            for (const std::string& f : detail::type_forms(t.name)) {
-                if (selectable)
-                    add(SlotKind::Selectable, f);
-                if (t.can_add)
-                    add(SlotKind::Addable, f);
-            }
-            for (const Word& w : t.attributes)
-                for (const std::string& f : spoken(w)) {
-                    if (w.key != "selected")
-                        add(SlotKind::Target, f);
-                    add(SlotKind::Attribute, f);
-                }
-        }
-        for (const Word& w : words.parameters)
-            for (const std::string& f : spoken(w))
-                add(SlotKind::Target, f);
-        for (const Word& w : words.material_attributes)
-            for (const std::string& f : spoken(w)) {
-                add(SlotKind::Target, f);
-                add(SlotKind::Attribute, f);
-            }
-        for (const std::string& name : words.data_sets)
-            add(SlotKind::DataSet, join(detail::name_words(name)));
-    }
-
-    // The expansion of `n`; none: it can match nothing here (typed-only word, empty list);
-    // "": it matches only the empty phrase.
-    std::optional<std::string> expansion(const Node& n, bool top = true) const {
-        switch (n.kind) {
-            case Node::Kind::Word:
-                if (n.typed_only)
-                    return std::nullopt;
-                return n.text;
-            case Node::Kind::Seq: {
-                std::string out;
-                for (const Node& c : n.children) {
-                    const auto e = expansion(c, false);
-                    if (!e)
-                        return std::nullopt;
-                    if (!e->empty())
-                        out += (out.empty() ? "" : " ") + *e;
-                }
-                return out;
-            }
-            case Node::Kind::Alt: {
-                std::vector<std::string> parts;
-                bool empty = false;
-                for (const Node& c : n.children) {
-                    const auto e = expansion(c, false);
-                    if (!e)
-                        continue;
-                    if (e->empty())
-                        empty = true;
-                    else
-                        parts.push_back(*e);
-                }
-                if (parts.empty())
-                    return empty ? std::optional<std::string>("") : std::nullopt;
-                const std::string body = join(parts, " | ");
-                if (empty)
-                    return "[" + body + "]";
-                return top || parts.size() == 1 ? body : "(" + body + ")";
-            }
-            case Node::Kind::Opt: {
-                const auto e = expansion(n.children.front(), true);
-                if (!e || e->empty())
-                    return std::string();
-                return "[" + *e + "]";
-            }
-            case Node::Kind::Rule: {
-                const auto e = expansion(grammar().rules[n.index], true);
-                if (!e)
-                    return std::nullopt;
-                return e->empty() ? "" : "<" + n.text + ">";
-            }
-            case Node::Kind::Slot: {
-                const SlotInfo& info = kSlots[n.index];
-                if (info.kind == SlotKind::Number || info.kind == SlotKind::Count ||
-                    info.kind == SlotKind::Vector)
-                    return "<" + std::string(info.name) + ">";
-                if (slot_alternatives[n.index].empty())
-                    return std::nullopt;
-                return "<" + std::string(info.name) + ">";
-            }
-        }
-        return std::nullopt;
-    }
-};
-
 }  // namespace
-
-// ---------------------------------------------------------------------------------------------
-// The interface
-// ---------------------------------------------------------------------------------------------
-
-ParseResult parse(std::string_view phrase, const Vocabulary& words, ParseOptions options) {
-    constexpr std::size_t kMaxLength = 1000;
-    constexpr std::size_t kMaxWords = 64;
-    ParseResult result;
-    if (phrase.size() > kMaxLength) {
-        result.error = "phrase too long (" + std::to_string(phrase.size()) +
-                       " characters; at most " + std::to_string(kMaxLength) + ")";
-        return result;
-    }
-    std::vector<Token> tokens = detail::tokenize(phrase);
-    // Politeness is allowed at either end.
-    while (!tokens.empty() && tokens.front().text == "please" && !tokens.front().number)
-        tokens.erase(tokens.begin());
-    while (!tokens.empty() && tokens.back().text == "please" && !tokens.back().number)
-        tokens.pop_back();
-    if (tokens.empty()) {
-        result.error = "empty phrase; say help for the commands";
-        return result;
-    }
-    if (tokens.size() > kMaxWords) {
-        result.error = "phrase too long (" + std::to_string(tokens.size()) + " words; at most " +
-                       std::to_string(kMaxWords) + ")";
-        return result;
-    }
-    for (const Token& t : tokens)
-        if (t.non_finite) {
-            result.error = "'" + t.text + "' is not a finite number";
-            return result;
-        }
-
-    const Lexicon lexicon(words);
-    Context ctx{words, lexicon, options, {}};
-    Matcher matcher(tokens, lexicon);
-    std::string first_error;
-    bool matched = false;
-    const Grammar& g = grammar();
-    for (std::size_t f = 0; f < g.forms.size() && !result.command; ++f) {
-        auto finish = [&](std::size_t pos) {
-            if (pos != tokens.size()) {
-                matcher.expect(pos, "the end");
-                return false;
-            }
-            matched = true;
-            Command command;
-            ctx.error.clear();
-            if (kForms[f].build(matcher.match(), ctx, command)) {
-                result.command = std::move(command);
-                return true;
-            }
-            if (first_error.empty())
-                first_error = ctx.error;
-            return false;
-        };
-        matcher.node(g.forms[f], 0, finish);
-    }
-    if (result.command)
-        return result;
-    if (matched) {
-        result.error = first_error;
-        return result;
-    }
-    // No form matched: name the word where the furthest attempt stopped.
-    const std::size_t at = matcher.furthest();
-    std::vector<std::string> before;
-    for (std::size_t i = 0; i < at && i < tokens.size(); ++i)
-        before.push_back(tokens[i].text == "comma" ? "," : tokens[i].text);
-    std::vector<std::string> expected = matcher.expected();
-    if (at == 0) {
-        std::vector<std::string> firsts;
-        for (const std::string& e : expected)
-            if (std::find(firsts.begin(), firsts.end(), e) == firsts.end())
-                firsts.push_back(e);
-        result.error = "'" + tokens.front().text + "' is not a command (" + list_of(firsts, 12) +
-                       "; say help)";
-        return result;
-    }
-    std::string prefix = join(before);
-    for (std::size_t p; (p = prefix.find(" ,")) != std::string::npos;)
-        prefix.erase(p, 1);
-    std::string wanted;
-    for (std::size_t i = 0; i < expected.size(); ++i)
-        wanted += (i == 0 ? "" : i + 1 == expected.size() ? " or " : ", ") + expected[i];
-    if (at >= tokens.size())
-        result.error = "'" + prefix + "' is incomplete; expected " + wanted;
-    else
-        result.error =
-            "'" + tokens[at].text + "' does not fit after '" + prefix + "'; expected " + wanted;
-    return result;
-}
-
-std::string jsgf(const Vocabulary& words) {
-    const JsgfWriter writer(words);
-    const Grammar& g = grammar();
-    std::string rules;
-    std::vector<std::string> public_parts;
-    for (std::size_t f = 0; f < g.forms.size(); ++f) {
-        const auto e = writer.expansion(g.forms[f]);
-        if (!e || e->empty())
-            continue;
-        public_parts.push_back("<" + std::string(kForms[f].id) + ">");
-        rules += "<" + std::string(kForms[f].id) + "> = " + *e + ";\n";
-    }
-    for (std::size_t r = 0; r < g.rules.size(); ++r) {
-        const auto e = writer.expansion(g.rules[r]);
-        if (e && !e->empty())
-            rules += "<" + std::string(kRules[r].name) + "> = " + *e + ";\n";
-    }
-    for (std::size_t s = 0; s < std::size(kSlots); ++s)
-        if (!writer.slot_alternatives[s].empty())
-            rules += "<" + std::string(kSlots[s].name) +
-                     "> = " + join(writer.slot_alternatives[s], " | ") + ";\n";
-    rules += "<count> = <integer>;\n";
-    rules += "<vector> = <number> comma <number> [comma <number> [comma <number>]];\n";
-    rules += detail::number_jsgf_rules();
-    return "#JSGF V1.0;\n\ngrammar viper;\n\npublic <command> = [please] (" +
-           join(public_parts, " | ") + ") [please];\n\n" + rules;
-}
-
-namespace {
-
-std::string word_list(const std::vector<Word>& words) {
-    std::vector<std::string> out;
-    for (const Word& w : words) {
-        std::string entry = key_form(w.key);
-        std::vector<std::string> spoken;
-        for (const std::string& s : w.spoken)
-            if (join(detail::name_words(s)) != entry)
-                spoken.push_back(s);
-        if (!spoken.empty())
-            entry += " (" + join(spoken, ", ") + ")";
-        out.push_back(entry + " " + type_name(w.type));
-    }
-    return out.empty() ? "none" : join(out, ", ");
-}
-
-}  // namespace
-
-std::string help_text(const Vocabulary& words) {
-    const Grammar& g = grammar();
-    std::string out =
-        "Commands (typed or said; [optional], (a | b) alternatives, \"please\" allowed):\n";
-    for (std::size_t f = 0; f < g.forms.size(); ++f)
-        out += "  " + shown(g.forms[f]) + "\n      e.g. \"" + std::string(kForms[f].example) +
-               "\": " + std::string(kForms[f].meaning) + "\n";
-    out += "where\n";
-    for (std::size_t r = 0; r < g.rules.size(); ++r)
-        out += "  <" + std::string(kRules[r].name) + "> = " + shown(g.rules[r]) + "  (" +
-               std::string(kRules[r].meaning) + ")\n";
-    for (const std::string& line : detail::number_grammar_lines())
-        out += "  " + line + "\n";
-    out += "  <count> = a whole <number>; <x, y[, z[, w]]> = numbers separated by commas\n";
-    out += "Words of this data set:\n";
-    std::vector<std::string> types;
-    for (const Vocabulary::Type& t : words.types) {
-        const Lexicon one(Vocabulary{{t}, {}, {}, {}});
-        std::string entry = one.types.front().shown;
-        std::vector<std::string> can;
-        if (one.types.front().selectable)
-            can.push_back("select");
-        if (t.can_add)
-            can.push_back("add");
-        if (!can.empty())
-            entry += " (" + join(can, ", ") + ")";
-        types.push_back(entry);
-    }
-    out += "  <type>: " + (types.empty() ? std::string("none") : join(types, ", ")) + "\n";
-    for (const Vocabulary::Type& t : words.types)
-        out += "  attributes of " + detail::plural(key_form(t.name)) + ": " +
-               word_list(t.attributes) + "\n";
-    out += "  material attributes: " + word_list(words.material_attributes) + "\n";
-    out += "  parameters: " + word_list(words.parameters) + "\n";
-    out += "  data sets: " +
-           (words.data_sets.empty() ? std::string("none") : join(words.data_sets, ", ")) + "\n";
-    return out;
-}
-
-std::string grammar_markdown() {
-    const Grammar& g = grammar();
-    const auto escape = [](std::string s) {
-        for (std::size_t p = 0; (p = s.find('|', p)) != std::string::npos; p += 2)
-            s.replace(p, 1, "\\|");
-        return s;
-    };
-    std::string out =
-        "| Phrase | Example | Command |\n"
-        "|---|---|---|\n";
-    for (std::size_t f = 0; f < g.forms.size(); ++f)
-        out += "| `" + escape(shown(g.forms[f])) + "` | " + std::string(kForms[f].example) + " | " +
-               std::string(kForms[f].meaning) + " |\n";
-    out += "\nwhere\n\n";
-    for (std::size_t r = 0; r < g.rules.size(); ++r)
-        out += "- `<" + std::string(kRules[r].name) + "> = " + shown(g.rules[r]) +
-               "`: " + std::string(kRules[r].meaning) + "\n";
-    for (const std::string& line : detail::number_grammar_lines())
-        out +=
-            "- `" + line.substr(0, line.find(", or digits")) + "`" +
-            (line.find(", or digits") != std::string::npos ? line.substr(line.find(", or digits"))
-                                                           : std::string()) +
-            "\n";
-    out +=
-        "- `<count>`: a whole `<number>`; `<x, y[, z[, w]]>`: two to four numbers separated by "
-        "commas (\"comma\" when spoken)\n"
-        "- `<type>`, `<name>`, `<data set>`: the object types, attributes, material attributes, "
-        "parameters and data sets of the active data set (`help` lists them); a name is said "
-        "with spaces for underscores (`time step` or `dt`, `angular velocity`)\n";
-    return out;
-}
-
-}  // namespace viper::steering
+}  // namespace viper::steering::detail
