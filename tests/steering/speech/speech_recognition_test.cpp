@@ -1,8 +1,8 @@
 // speech_recognition_test.cpp — the command language spoken (issue 15 §4, thesis §5.3):
-// espeak-ng speaks 65 different commands of every kind into 16 kHz WAV files, PocketSphinx
-// restricted to jsgf(words) recognises them, and parse() of the recognised text must give the
-// command that parse() of the typed phrase gives, for at least 90% of them; no phrase may turn
-// into a command of another kind. docs/speech.md has the figures.
+// espeak-ng speaks 65 different commands of every kind (and 18 on an SPH scene) into 16 kHz WAV
+// files, PocketSphinx restricted to jsgf(words) recognises them, and parse() of the recognised text
+// must give the command that parse() of the typed phrase gives, for at least 90% of them; no phrase
+// may turn into a command of another kind. docs/speech.md has the figures.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -56,6 +56,27 @@ const std::vector<std::string> kDemPhrases = {
     "print the time step", "what is the velocity", "print the density", "summarize the materials",
     "fine tune the stiffness", "fine tune the gravity dot y", "move the boundary", "push",
     "camera two hands", "camera one hand", "camera mode shoulders", "stop", "help"};
+
+// An SPH dam break: its own types, attributes and parameters.
+const std::vector<std::string> kSphPhrases = {
+    "start",
+    "switch to data set dam break",
+    "select fifty particles",
+    "select all fluid particles with pressure larger than one thousand",
+    "select ten random particles with velocity dot y smaller than zero",
+    "double the viscosity",
+    "increase the smoothing length by five percent",
+    "set the rest density to one thousand",
+    "halve the surface tension",
+    "multiply the tait stiffness by two",
+    "add twenty particles",
+    "remove the selected objects",
+    "visualize the pressure",
+    "visualize the density from nine hundred to one thousand one hundred",
+    "print the gas constant",
+    "disable gravity",
+    "fine tune the wall stiffness",
+    "camera one hand"};
 
 // espeak-ng's Klatt voice: its formant voice (the default) is recognised far worse by the
 // en-us model (51 of 65 against 63 of 65, docs/speech.md "Tuning").
@@ -149,6 +170,10 @@ void check_spoken(const Vocabulary& words, const std::vector<std::string>& phras
 
 TEST(SpeechRecognition, EspeakCommandsOnADemSceneGiveTheTypedCommands) {
     check_spoken(vocabularies::dem_words(), kDemPhrases, "dem");
+}
+
+TEST(SpeechRecognition, EspeakCommandsOnAnSphSceneGiveTheTypedCommands) {
+    check_spoken(vocabularies::sph_words(), kSphPhrases, "sph");
 }
 
 }  // namespace
