@@ -3,6 +3,7 @@
 
 #include <pocketsphinx.h>
 #include <sphinxbase/ad.h>
+#include <sphinxbase/ckd_alloc.h>
 #include <sphinxbase/err.h>
 
 #include <algorithm>
@@ -265,11 +266,34 @@ Recogniser::Recogniser(std::string_view jsgf, RecogniserOptions options)
         throw SpeechError("speech: PocketSphinx cannot start with " + impl.paths() +
                           reported_errors());
     }
+    // A word the dictionary lacks is said as two words it has ("unfreeze": "un" + "freeze"), or
+    // letter by letter ("sph").
+    auto pronunciation = [&](const std::string& word) -> std::optional<std::string> {
+        char* phones = ps_lookup_word(impl.decoder, word.c_str());
+        if (!phones) {
+            return std::nullopt;
+        }
+        std::string result = phones;
+        ckd_free(phones);
+        return result;
+    };
     for (const std::string& word : jsgf_words(jsgf)) {
-        if (ps_lookup_word(impl.decoder, word.c_str())) {
+        if (pronunciation(word)) {
             continue;
         }
-        const std::optional<std::string> phones = spelled(word);
+        std::optional<std::string> phones;
+        // Both parts at least two letters long, the first as long as can be.
+        for (std::size_t split = word.size() >= 4 ? word.size() - 2 : 0; split >= 2 && !phones;
+             --split) {
+            const auto first = pronunciation(word.substr(0, split));
+            const auto second = first ? pronunciation(word.substr(split)) : std::nullopt;
+            if (first && second) {
+                phones = *first + " " + *second;
+            }
+        }
+        if (!phones) {
+            phones = spelled(word);
+        }
         if (!phones) {
             throw SpeechError("speech: the grammar's word '" + word +
                               "' is not in the dictionary " + o.dictionary.string() +

@@ -73,8 +73,8 @@ class Recogniser {
     std::vector<Recognition> listen(std::span<const std::int16_t> samples);
     std::optional<Recognition> finish();
 
-    // The grammar's words that the dictionary lacks and that are spoken letter by letter
-    // ("sph" as "s p h").
+    // The grammar's words that the dictionary lacks, said as two words it has ("unfreeze" as
+    // "un freeze") or letter by letter ("sph" as "s p h").
     const std::vector<std::string>& spelled_words() const;
 
   private:

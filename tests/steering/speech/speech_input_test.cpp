@@ -121,7 +121,7 @@ TEST(SpeechWav, ReadWavNamesAMissingFile) {
 }
 
 constexpr const char* kGrammar =
-    "#JSGF V1.0;\ngrammar g;\npublic <c> = start | pause | select <n> sph particles;\n"
+    "#JSGF V1.0;\ngrammar g;\npublic <c> = start | pause | unfreeze | select <n> sph particles;\n"
     "<n> = one | two | three;\n";
 
 TEST(SpeechRecogniser, ErrorsNameTheModelPaths) {
@@ -143,7 +143,7 @@ TEST(SpeechRecogniser, ErrorsNameTheModelPaths) {
 
 TEST(SpeechRecogniser, SpellsWordsTheDictionaryLacksAndRefusesOthers) {
     Recogniser recogniser(kGrammar);
-    EXPECT_THAT(recogniser.spelled_words(), ::testing::ElementsAre("sph"));
+    EXPECT_THAT(recogniser.spelled_words(), ::testing::ElementsAre("sph", "unfreeze"));
     try {
         Recogniser bad("#JSGF V1.0;\ngrammar g;\npublic <c> = go to x2;\n");
         FAIL();
