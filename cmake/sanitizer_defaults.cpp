@@ -14,7 +14,10 @@ const char* __lsan_default_suppressions() {
            "leak:libpocl-devices\n"
            "leak:libLLVM\n"
            "leak:libclang-cpp\n"
-           "leak:libhwloc\n";
+           "leak:libhwloc\n"
+           // PocketSphinx 5prealpha's JSGF compiler and search leak per decoder (docs/speech.md).
+           "leak:libsphinxbase\n"
+           "leak:libpocketsphinx\n";
 }
 
 // LeakSanitizer's check at exit crashed ("Tracer caught signal 11") in the SPH and sink tests on
