@@ -33,4 +33,4 @@ viper_set_warnings(viper_viewer)
 
 # `viper view`: the viewer's subcommand of the one `viper` command (libcompute/cli).
 target_sources(viper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_command.cpp)
-target_link_libraries(viper PRIVATE viper_viewer)
+target_link_libraries(viper PRIVATE viper_viewer viper::speech)

@@ -30,7 +30,7 @@ DataSets two_sets() {
     return sets;
 }
 
-struct Fixture : ::testing::Test {
+struct SteeringSession : ::testing::Test {
     std::filesystem::path log_path =
         std::filesystem::temp_directory_path() /
         (std::string("viper_session_") +
@@ -39,10 +39,10 @@ struct Fixture : ::testing::Test {
     CommandLog log{log_path.string(), "scene-hash"};
     Session session{simulator, &log};
 
-    ~Fixture() override { std::filesystem::remove(log_path); }
+    ~SteeringSession() override { std::filesystem::remove(log_path); }
 };
 
-TEST_F(Fixture, APhraseThatParsesIsAppliedAndLoggedAtTheStepItWasAppliedAt) {
+TEST_F(SteeringSession, APhraseThatParsesIsAppliedAndLoggedAtTheStepItWasAppliedAt) {
     simulator.run_iterations(7);
     EXPECT_EQ(session.submit_phrase("select five spheres"), "");
     simulator.run_iterations(3);
@@ -61,7 +61,7 @@ TEST_F(Fixture, APhraseThatParsesIsAppliedAndLoggedAtTheStepItWasAppliedAt) {
     EXPECT_EQ(select->type, "sphere");
 }
 
-TEST_F(Fixture, APhraseThatDoesNotParseAppliesNothingAndNamesTheWord) {
+TEST_F(SteeringSession, APhraseThatDoesNotParseAppliesNothingAndNamesTheWord) {
     const std::string error = session.submit_phrase("select five sphers");
     EXPECT_THAT(error, HasSubstr("sphers"));
     simulator.run_iterations(2);
@@ -70,7 +70,7 @@ TEST_F(Fixture, APhraseThatDoesNotParseAppliesNothingAndNamesTheWord) {
     EXPECT_TRUE(read_command_log(log_path.string()).commands.empty());
 }
 
-TEST_F(Fixture, ACommandTheDataRefusesComesBackAsAReplyAndIsNotLogged) {
+TEST_F(SteeringSession, ACommandTheDataRefusesComesBackAsAReplyAndIsNotLogged) {
     // Nothing is selected, so there is nothing whose velocity could double.
     EXPECT_EQ(session.submit_phrase("double the velocity"), "");
     simulator.run_iterations(1);
@@ -80,7 +80,7 @@ TEST_F(Fixture, ACommandTheDataRefusesComesBackAsAReplyAndIsNotLogged) {
     EXPECT_TRUE(read_command_log(log_path.string()).commands.empty());
 }
 
-TEST_F(Fixture, WhatOnlyAFrontEndCanDoGoesToTheFrontEnd) {
+TEST_F(SteeringSession, WhatOnlyAFrontEndCanDoGoesToTheFrontEnd) {
     for (const char* phrase : {"visualize velocity", "gravity follows camera on", "freeze gravity",
                                "push", "help", "pause"})
         EXPECT_EQ(session.submit_phrase(phrase), "") << phrase;
@@ -99,7 +99,7 @@ TEST_F(Fixture, WhatOnlyAFrontEndCanDoGoesToTheFrontEnd) {
     EXPECT_TRUE(std::holds_alternative<Pause>(logged[0].command));
 }
 
-TEST_F(Fixture, NextDataSetsAreLoggedByNameSoAReplaySwitchesTheSameWay) {
+TEST_F(SteeringSession, NextDataSetsAreLoggedByNameSoAReplaySwitchesTheSameWay) {
     EXPECT_EQ(session.submit_phrase("switch to the next data set"), "");
     EXPECT_EQ(session.submit_phrase("switch to the next data set"), "");
     simulator.run_iterations(1);
@@ -110,7 +110,7 @@ TEST_F(Fixture, NextDataSetsAreLoggedByNameSoAReplaySwitchesTheSameWay) {
     EXPECT_EQ(logged[1].command, Command(SwitchDataSet{"random"}));
 }
 
-TEST_F(Fixture, ADisabledGravityIsNotRestoredIntoAResetState) {
+TEST_F(SteeringSession, ADisabledGravityIsNotRestoredIntoAResetState) {
     auto gravity = [&] {
         return simulator.data_sets().active().parameters().as<Float3>("gravity");
     };
@@ -128,7 +128,7 @@ TEST_F(Fixture, ADisabledGravityIsNotRestoredIntoAResetState) {
     EXPECT_THAT(replies.back(), StartsWith("not applied: "));
 }
 
-TEST_F(Fixture, PhrasesFromAnotherThreadReachASimulatorRunningInItsOwn) {
+TEST_F(SteeringSession, PhrasesFromAnotherThreadReachASimulatorRunningInItsOwn) {
     simulator.start_thread();
     simulator.submit(commands::Start{});
     EXPECT_EQ(session.submit_phrase("select all spheres with radius larger than 0.3"), "");

@@ -76,3 +76,12 @@ add_test(NAME viewer.cli_bad_script_is_named
                  --script ${CMAKE_CURRENT_BINARY_DIR}/bad_script.jsonl)
 set_tests_properties(viewer.cli_bad_script_is_named PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_script.jsonl:2: 'hand' must be an array of 3 numbers")
+# Speech as an input of the viewer: a spoken "select all spheres" (espeak-ng) is applied.
+add_test(NAME viewer.cli_speech_file_applies_a_spoken_command
+         COMMAND ${CMAKE_COMMAND} -DVIPER=$<TARGET_FILE:viper>
+                 -DXVFB=${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh
+                 -DSCENE=${PROJECT_SOURCE_DIR}/tests/cli/data/small_scene.json
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/view-speech
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/view_speech.cmake)
+set_tests_properties(viewer.cli_speech_file_applies_a_spoken_command PROPERTIES
+  ENVIRONMENT "${VIPER_TEST_ENVIRONMENT}" TIMEOUT 300)

@@ -6,6 +6,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -17,9 +18,12 @@
 #include "libcompute/runtime/error.hpp"
 #include "libcompute/simulators/output/atomic_file.hpp"
 #include "libcompute/simulators/scene/scene.hpp"
+#include "libcompute/steering/language.hpp"
 #include "libcompute/steering/record.hpp"
 #include "libcompute/steering/session.hpp"
+#include "libcompute/steering/speech/speech.hpp"
 #include "viewer/input.hpp"
+#include "viewer/phrase_source.hpp"
 #include "viewer/script_input.hpp"
 #include "viewer/sky_box.hpp"
 #include "viewer/viewer.hpp"
@@ -42,9 +46,29 @@ struct ViewOptions : SimulationChoices {
     std::optional<float> colour_min, colour_max;
     std::string sky_box;  // directory of six faces (viewer/sky_box.hpp); empty: the built-in sky
     bool paused = false;
-    std::string script;  // scripted input (JSON lines, viewer/script_input.hpp)
-    std::string record;  // the applied steering commands (JSON lines, for viper run --replay)
+    std::string script;   // scripted input (JSON lines, viewer/script_input.hpp)
+    std::string record;   // the applied steering commands (JSON lines, for viper run --replay)
+    bool speech = false;  // listen to the microphone (docs/speech.md)
+    std::string speech_device;              // its device; empty: the default input
+    std::vector<std::string> speech_files;  // or hear these WAV files (16 kHz mono), in order
 };
+
+// Speech as an input system: the recogniser (microphone or files) restricted to the grammar of
+// the simulation's words; what it hears goes to the session like a typed phrase, and what it
+// is unsure of is shown, not applied (viewer/phrase_source.hpp).
+std::unique_ptr<steering::speech::SpeechInput> make_speech(const ViewOptions& options,
+                                                           const Simulator& simulator) {
+    if (!options.speech && options.speech_files.empty())
+        return nullptr;
+    const std::string grammar = steering::jsgf(steering::vocabulary_of(simulator.data_sets()));
+    if (!options.speech_files.empty()) {
+        std::vector<std::filesystem::path> files(options.speech_files.begin(),
+                                                 options.speech_files.end());
+        return std::make_unique<steering::speech::FileSpeech>(grammar, std::move(files));
+    }
+    return std::make_unique<steering::speech::MicrophoneSpeech>(
+        grammar, steering::speech::RecogniserOptions{}, options.speech_device);
+}
 
 constexpr std::pair<int, int> kDefaultSize{1280, 720};
 
@@ -156,6 +180,19 @@ void view(const ViewOptions& options) {
         std::vector<std::unique_ptr<viewer::InputSource>> sources;
         if (!options.script.empty())
             sources.push_back(std::make_unique<viewer::ScriptInput>(std::move(script)));
+        const auto speech = make_speech(options, simulator);  // outlives the input's threads
+        if (speech) {
+            std::cerr << "speech: listening ("
+                      << (options.speech_files.empty() ? "microphone" : "files")
+                      << "; docs/speech.md)\n";
+            sources.push_back(std::make_unique<viewer::PhraseSource>(
+                "speech", [heard = speech.get()]() -> std::optional<viewer::Heard> {
+                    auto r = heard->poll();
+                    if (!r)
+                        return std::nullopt;
+                    return viewer::Heard{r->text, r->accepted, r->confidence, r->error};
+                }));
+        }
         std::unique_ptr<viewer::Input> input =
             headless ? std::make_unique<viewer::PolledInput>(std::move(sources))
                      : viewer::make_window_input(window, std::move(sources));
@@ -219,6 +256,18 @@ void add_view_command(CLI::App& app) {
     command->add_option("--record", options->record,
                         "Log every applied steering command with its step (JSON lines) for "
                         "viper run --replay");
+    auto* speech = command->add_flag("--speech", options->speech,
+                                     "Listen for spoken commands on the microphone (PocketSphinx, "
+                                     "docs/speech.md)");
+    command
+        ->add_option("--speech-device", options->speech_device,
+                     "The microphone's device (default: the default input)")
+        ->needs(speech);
+    command
+        ->add_option("--speech-file", options->speech_files,
+                     "Hear spoken commands from WAV files (16 kHz mono) instead, in order")
+        ->check(CLI::ExistingFile)
+        ->excludes(speech);
     command->callback([options] { view(*options); });
 }
 
