@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <memory>
 #include <thread>
 
 #include "bench_scenes.hpp"
@@ -23,14 +24,22 @@
 namespace viper::steering {
 namespace {
 
-void latency(benchmark::State& state, const Command& command) {
-    ComputeContext context({.device = "", .profiling = false});
+// The fast DEM program on the agitated lattice of state.range(0) spheres, 20 steps in (kernel
+// builds and the first neighbour lists done).
+std::unique_ptr<dem::DemSimulator> agitated_fast(ComputeContext& context, benchmark::State& state) {
     dem::DemOptions options;
     options.program = "fast";
-    dem::DemSimulator simulator(
+    auto simulator = std::make_unique<dem::DemSimulator>(
         context, bench::lattice_scene(static_cast<std::size_t>(state.range(0)), 1.05, 2.0),
         options);
-    simulator.run_iterations(20);  // kernel builds and the first neighbour lists
+    simulator->run_iterations(20);
+    return simulator;
+}
+
+void latency(benchmark::State& state, const Command& command) {
+    ComputeContext context({.device = "", .profiling = false});
+    auto owned = agitated_fast(context, state);
+    dem::DemSimulator& simulator = *owned;
     simulator.start_thread();
     Session session(simulator);
     simulator.submit(commands::Start{});
@@ -59,14 +68,9 @@ void select_filtered(benchmark::State& state) {
 }
 void step_alone(benchmark::State& state) {
     ComputeContext context({.device = "", .profiling = false});
-    dem::DemOptions options;
-    options.program = "fast";
-    dem::DemSimulator simulator(
-        context, bench::lattice_scene(static_cast<std::size_t>(state.range(0)), 1.05, 2.0),
-        options);
-    simulator.run_iterations(20);
+    auto simulator = agitated_fast(context, state);
     for (auto _ : state) {
-        simulator.run_iterations(1);
+        simulator->run_iterations(1);
         context.finish();
     }
 }

@@ -51,15 +51,14 @@ constexpr RuleText kRules[] = {
 };
 
 // Builders (defined below the matcher).
-bool build_help(const Match&, Context&, Command&);
-bool build_start(const Match&, Context&, Command&);
-bool build_pause(const Match&, Context&, Command&);
+// A command without words to resolve: "help", "start", "pause", "reset", "exit", "next data set".
+template <class T>
+bool build_plain(const Match&, Context&, Command& out) {
+    out = T{};
+    return true;
+}
 bool build_step(const Match&, Context&, Command&);
-bool build_reset(const Match&, Context&, Command&);
-bool build_exit(const Match&, Context&, Command&);
-bool build_switch_next(const Match&, Context&, Command&);
 bool build_switch_to(const Match&, Context&, Command&);
-bool build_select_none(const Match&, Context&, Command&);
 bool build_select_all(const Match&, Context&, Command&);
 bool build_select(const Match&, Context&, Command&);
 bool build_double(const Match&, Context&, Command&);
@@ -71,11 +70,9 @@ bool build_divide(const Match&, Context&, Command&);
 bool build_add_to(const Match&, Context&, Command&);
 bool build_subtract(const Match&, Context&, Command&);
 bool build_add_objects(const Match&, Context&, Command&);
-bool build_remove(const Match&, Context&, Command&);
 bool build_print(const Match&, Context&, Command&);
 bool build_visualize_nothing(const Match&, Context&, Command&);
 bool build_visualize(const Match&, Context&, Command&);
-bool build_summarize(const Match&, Context&, Command&);
 bool build_gravity(const Match&, Context&, Command&);
 bool build_gravity_follows(const Match&, Context&, Command&);
 bool build_push(const Match&, Context&, Command&);
@@ -86,25 +83,25 @@ bool build_stop(const Match&, Context&, Command&);
 
 // Every phrase form, tried in this order (the first whose builder succeeds wins).
 constexpr FormText kForms[] = {
-    {"help", "help [me] | what can i say", "help", "Help: list the commands", build_help},
+    {"help", "help [me] | what can i say", "help", "Help: list the commands", build_plain<Help>},
     {"start", "(start | run | go | resume | continue) [the simulation]", "start",
-     "Start the simulation", build_start},
+     "Start the simulation", build_plain<Start>},
     {"pause", "(pause | halt) [the simulation] | stop the simulation", "pause",
-     "Pause the simulation", build_pause},
+     "Pause the simulation", build_plain<Pause>},
     {"step", "step [once:once | <count> [times | steps]]", "step ten times",
      "Step: advance n iterations (1 when no number is said)", build_step},
     {"steps", "(do | run | make) <count> steps", "do five steps", "Step n iterations", build_step},
     {"reset", "(reset | restart) [the simulation]", "reset",
-     "Reset the data set to its initial state", build_reset},
-    {"exit", "exit | quit", "exit", "Exit", build_exit},
+     "Reset the data set to its initial state", build_plain<Reset>},
+    {"exit", "exit | quit", "exit", "Exit", build_plain<Exit>},
     {"switchnext",
      "[switch [to]] [the] next (data set | dataset) | switch to (data set | dataset) next",
      "switch to the next data set", "SwitchDataSet to the next one, wrapping around",
-     build_switch_next},
+     build_plain<SwitchDataSet>},
     {"switchto", "switch to [the] [data set | dataset] <dataset>", "switch to data set pour",
      "SwitchDataSet by name", build_switch_to},
     {"selectnone", "select (none | nothing) | #deselect [all | everything] | clear [the] selection",
-     "select none", "SelectNone: clear the selection", build_select_none},
+     "select none", "SelectNone: clear the selection", build_plain<SelectNone>},
     {"selectall", "select (all:objects | everything:objects)", "select all",
      "Select every object of every selectable type", build_select_all},
     {"select",
@@ -140,7 +137,7 @@ constexpr FormText kForms[] = {
      "one); \"objects\" spreads them over the types that can be added",
      build_add_objects},
     {"remove", "(remove | delete) [the] (selected | selection) [objects]", "remove selected",
-     "RemoveSelected: delete the selected objects", build_remove},
+     "RemoveSelected: delete the selected objects", build_plain<RemoveSelected>},
     {"print", "(print | what is) <thing>", "print the time step",
      "Print a parameter, or an attribute's mean over the selection", build_print},
     {"visualizenothing", "(visualize | #visualise | color by | colour by) (nothing | none)",
@@ -151,7 +148,7 @@ constexpr FormText kForms[] = {
      "visualize velocity from 0 to 2",
      "Visualize an attribute by colour, over the data's range or the one given", build_visualize},
     {"summarize", "(summarize | #summarise) [the] materials", "summarize materials",
-     "SummarizeMaterials: fuse identical, drop unused", build_summarize},
+     "SummarizeMaterials: fuse identical, drop unused", build_plain<SummarizeMaterials>},
     {"gravity",
      "(enable:enable | disable:disable | freeze:freeze | #unfreeze:unfreeze | thaw:unfreeze | "
      "release:unfreeze) [the] gravity | turn [the] gravity (on:enable | off:disable) | turn "
@@ -596,36 +593,12 @@ bool whole(const Match& m, Context& ctx, const Capture& c, const char* what, dou
     return true;
 }
 
-bool build_help(const Match&, Context&, Command& out) {
-    out = Help{};
-    return true;
-}
-bool build_start(const Match&, Context&, Command& out) {
-    out = Start{};
-    return true;
-}
-bool build_pause(const Match&, Context&, Command& out) {
-    out = Pause{};
-    return true;
-}
 bool build_step(const Match& m, Context& ctx, Command& out) {
     Step step;
     if (const Capture* c = m.capture("count"))
         if (!whole(m, ctx, *c, "a step count", 1, kMaxCount, step.count))
             return false;
     out = step;
-    return true;
-}
-bool build_reset(const Match&, Context&, Command& out) {
-    out = Reset{};
-    return true;
-}
-bool build_exit(const Match&, Context&, Command& out) {
-    out = Exit{};
-    return true;
-}
-bool build_switch_next(const Match&, Context&, Command& out) {
-    out = SwitchDataSet{};
     return true;
 }
 bool build_switch_to(const Match& m, Context& ctx, Command& out) {
@@ -641,10 +614,6 @@ bool build_switch_to(const Match& m, Context& ctx, Command& out) {
                                 d.key.find(',') == std::string::npos ? d.key : "'" + d.key + "'");
     ctx.error = unknown("data set", word, candidates);
     return false;
-}
-bool build_select_none(const Match&, Context&, Command& out) {
-    out = SelectNone{};
-    return true;
 }
 bool build_select_all(const Match& m, Context& ctx, Command& out) {
     std::string type;  // "objects": every selectable type
@@ -796,10 +765,6 @@ bool build_add_objects(const Match& m, Context& ctx, Command& out) {
     out = add;
     return true;
 }
-bool build_remove(const Match&, Context&, Command& out) {
-    out = RemoveSelected{};
-    return true;
-}
 bool build_print(const Match& m, Context& ctx, Command& out) {
     Resolved r;
     if (!resolve_thing(m, ctx, r))
@@ -828,10 +793,6 @@ bool build_visualize(const Match& m, Context& ctx, Command& out) {
         return false;
     }
     out = v;
-    return true;
-}
-bool build_summarize(const Match&, Context&, Command& out) {
-    out = SummarizeMaterials{};
     return true;
 }
 bool build_gravity(const Match& m, Context&, Command& out) {

@@ -243,33 +243,18 @@ Filter read_filter(const Field& f) {
     return filter;
 }
 
+// The commands without fields ({"start": {}}); the others are specialised below.
 template <class T>
-T read_kind(const Field& f);
+T read_kind(const Field& f) {
+    static_assert(std::is_empty_v<T>, "a command with fields needs its own read_kind");
+    f.check_keys({});
+    return {};
+}
 
-template <>
-Start read_kind<Start>(const Field& f) {
-    f.check_keys({});
-    return {};
-}
-template <>
-Pause read_kind<Pause>(const Field& f) {
-    f.check_keys({});
-    return {};
-}
 template <>
 Step read_kind<Step>(const Field& f) {
     f.check_keys({"count"});
     return {f.at("count").count()};
-}
-template <>
-Reset read_kind<Reset>(const Field& f) {
-    f.check_keys({});
-    return {};
-}
-template <>
-Exit read_kind<Exit>(const Field& f) {
-    f.check_keys({});
-    return {};
 }
 template <>
 SwitchDataSet read_kind<SwitchDataSet>(const Field& f) {
@@ -288,11 +273,6 @@ Select read_kind<Select>(const Field& f) {
     if (f.has("filter"))
         c.filter = read_filter(f.at("filter"));
     return c;
-}
-template <>
-SelectNone read_kind<SelectNone>(const Field& f) {
-    f.check_keys({});
-    return {};
 }
 template <>
 Modify read_kind<Modify>(const Field& f) {
@@ -315,11 +295,6 @@ Print read_kind<Print>(const Field& f) {
     return {f.at("target").choice(kTargets), f.at("name").text()};
 }
 template <>
-SummarizeMaterials read_kind<SummarizeMaterials>(const Field& f) {
-    f.check_keys({});
-    return {};
-}
-template <>
 AddObjects read_kind<AddObjects>(const Field& f) {
     f.check_keys({"type", "count", "seed", "max_tries"});
     AddObjects c;
@@ -328,11 +303,6 @@ AddObjects read_kind<AddObjects>(const Field& f) {
     c.seed = f.at("seed").seed();
     c.max_tries = static_cast<std::uint32_t>(f.at("max_tries").count(1000000));
     return c;
-}
-template <>
-RemoveSelected read_kind<RemoveSelected>(const Field& f) {
-    f.check_keys({});
-    return {};
 }
 template <>
 Visualize read_kind<Visualize>(const Field& f) {
@@ -361,11 +331,6 @@ Pointer read_kind<Pointer>(const Field& f) {
     f.check_keys({"mode", "target", "name"});
     return {f.at("mode").choice(kPointerModes), f.at("target").choice(kTargets),
             f.at("name").text()};
-}
-template <>
-Help read_kind<Help>(const Field& f) {
-    f.check_keys({});
-    return {};
 }
 
 template <std::size_t I = 0>

@@ -527,6 +527,20 @@ void write_wav(const std::filesystem::path& path, std::span<const std::int16_t> 
 }
 
 // ---- inputs -------------------------------------------------------------------------------------
+namespace {
+
+// The oldest queued recognition, if any (the caller holds the queue's lock).
+std::optional<Recognition> take_first(std::deque<Recognition>& queue) {
+    if (queue.empty()) {
+        return std::nullopt;
+    }
+    Recognition next = std::move(queue.front());
+    queue.pop_front();
+    return next;
+}
+
+}  // namespace
+
 DummySpeech::DummySpeech(std::vector<Recognition> recognitions)
     : queue_(std::make_move_iterator(recognitions.begin()),
              std::make_move_iterator(recognitions.end())) {}
@@ -537,12 +551,7 @@ void DummySpeech::say(Recognition recognition) {
 }
 std::optional<Recognition> DummySpeech::poll() {
     std::lock_guard lock(mutex_);
-    if (queue_.empty()) {
-        return std::nullopt;
-    }
-    Recognition next = std::move(queue_.front());
-    queue_.pop_front();
-    return next;
+    return take_first(queue_);
 }
 bool DummySpeech::finished() const {
     std::lock_guard lock(mutex_);
@@ -574,12 +583,7 @@ void ThreadedSpeech::done() {
 }
 std::optional<Recognition> ThreadedSpeech::poll() {
     std::lock_guard lock(mutex_);
-    if (queue_.empty()) {
-        return std::nullopt;
-    }
-    Recognition next = std::move(queue_.front());
-    queue_.pop_front();
-    return next;
+    return take_first(queue_);
 }
 bool ThreadedSpeech::finished() const {
     std::lock_guard lock(mutex_);
