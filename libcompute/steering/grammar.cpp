@@ -342,7 +342,10 @@ std::string unknown(const std::string& what, const std::string& word,
     std::vector<std::pair<std::size_t, std::string>> ranked;  // distance, shown
     std::string best_form;
     std::size_t best = std::numeric_limits<std::size_t>::max();
-    for (const auto& [form, shown] : candidates) {
+    for (const auto& candidate : candidates) {
+        // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+        const std::string& form = candidate.first;
+        const std::string& shown = candidate.second;
         const std::size_t d = detail::edit_distance(word, form);
         if (d < best) {
             best = d;
