@@ -33,7 +33,6 @@ DataSets dem_sets() {
         dem::add_material(set, {});
         dem::add_sphere(set, {.position = {0, 1, 0}});
         dem::add_box_walls(set, {-1, -1, -1}, {1, 1, 1});
-        set.group(dem::kSpheres).add_attribute("selected", ElementType::UInt, 0u);
     }
     return sets;
 }
