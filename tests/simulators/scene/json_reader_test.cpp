@@ -76,8 +76,9 @@ TEST(JsonReaderParse, ALongArrayOfObjectsIsReadInLinearTime) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(parsed.at("spheres").size(), 200'000u);
-    // A generous bound for loaded machines and sanitizer builds (30× the optimised time).
-    EXPECT_LT(seconds, 10.0);
+    // Far above any linear run (13 s seen under ASan on a loaded 2-core machine), far below
+    // the quadratic one (hours): the bound tells the two apart whatever the machine is doing.
+    EXPECT_LT(seconds, 120.0);
 }
 
 TEST(JsonReaderChecks, FloatsRefuseValuesThatUnderflow) {
