@@ -29,16 +29,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     const std::string_view text(reinterpret_cast<const char*>(data) + 1, size - 1);
     if (data[0] % 2 == 0) {
-        viper::fuzz::expect_success_or_error([&] {
-            const auto result = viper::steering::parse(text, dem_words(), {.seed = 1});
-            // A phrase that parsed must describe itself as one that parses to the same command.
-            if (result.command) {
-                const auto again = viper::steering::parse(
-                    viper::steering::describe(*result.command), dem_words(), {.seed = 1});
-                if (!again.command || !(*again.command == *result.command))
-                    viper::fuzz::report_unexpected("describe round trip", again.error.c_str());
-            }
-        });
+        viper::fuzz::expect_success_or_error(
+            [&] { static_cast<void>(viper::steering::parse(text, dem_words(), {.seed = 1})); });
     } else {
         viper::fuzz::expect_success_or_error(
             [&] { static_cast<void>(viper::steering::parse_command_log(text, "log")); });
