@@ -443,6 +443,18 @@ std::vector<std::string> vector_names(const std::vector<const std::vector<Named>
 
 // <thing>: parameter, then attribute of a present type, then material attribute; "material"
 // forces the material attribute (§6.5).
+// After "material": the material attribute `word`, or false with the error naming the valid
+// ones.
+bool find_material_attribute(const std::string& word, Context& ctx, const Named*& found) {
+    found = find(ctx.lexicon.materials, word);
+    if (found)
+        return true;
+    std::vector<std::pair<std::string, std::string>> candidates;
+    add_candidates(candidates, ctx.lexicon.materials);
+    ctx.error = unknown("material attribute", word, candidates);
+    return false;
+}
+
 bool resolve_thing(const Match& m, Context& ctx, Resolved& r) {
     const Capture& c = *m.capture("target");
     const std::string word = m.text(c);
@@ -450,13 +462,8 @@ bool resolve_thing(const Match& m, Context& ctx, Resolved& r) {
     std::vector<const std::vector<Named>*> searched;
     const Named* found = nullptr;
     if (m.has("material")) {
-        found = find(lex.materials, word);
-        if (!found) {
-            std::vector<std::pair<std::string, std::string>> candidates;
-            add_candidates(candidates, lex.materials);
-            ctx.error = unknown("material attribute", word, candidates);
+        if (!find_material_attribute(word, ctx, found))
             return false;
-        }
         r.target = Target::MaterialAttribute;
         searched = {&lex.materials};
     } else {
@@ -503,13 +510,8 @@ bool resolve_property(const Match& m, Context& ctx, const std::string& type, boo
     std::vector<const std::vector<Named>*> searched;
     std::string owner = "objects";
     if (m.has("material")) {
-        found = find(lex.materials, word);
-        if (!found) {
-            std::vector<std::pair<std::string, std::string>> candidates;
-            add_candidates(candidates, lex.materials);
-            ctx.error = unknown("material attribute", word, candidates);
+        if (!find_material_attribute(word, ctx, found))
             return false;
-        }
         r.target = Target::MaterialAttribute;
         searched = {&lex.materials};
     } else {
