@@ -29,7 +29,7 @@ add_library(viper_fuzz_readers STATIC
   ${sim}/dem/from_file_generator.cpp
   ${sim}/sph/sph_scene.cpp ${sim}/sph/sph_scenes.cpp ${sim}/sph/sph_data.cpp
   ${sim}/labsphere/labsphere_scene.cpp ${sim}/labsphere/labsphere_data.cpp
-  ${sim}/output/checkpoint.cpp ${sim}/output/atomic_file.cpp
+  ${sim}/output/checkpoint.cpp ${sim}/output/atomic_file.cpp ${sim}/particle/moving_boundary.cpp
   ${sim}/output/frame_writer.cpp ${sim}/output/vtk.cpp ${sim}/output/text_formats.cpp)
 target_compile_options(viper_fuzz_readers PUBLIC ${sanitizers}
                        PRIVATE -fsanitize=fuzzer-no-link -O1)

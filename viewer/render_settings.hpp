@@ -38,6 +38,9 @@ struct Colouring {
     std::string attribute;
     float min = 0.f;
     float max = 1.f;
+    // `attribute` names a material attribute (thesis §6.5): each object is coloured by the value
+    // of its material, found through its UInt attribute "material".
+    bool material = false;
 };
 
 // Stereoscopy (thesis §4.6): two parallel cameras eye_separation apart, composed side by side,

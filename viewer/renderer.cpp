@@ -285,6 +285,26 @@ SceneBox scene_box(const DataSet& set) {
     return {lo - margin, hi + margin};
 }
 
+std::optional<std::vector<float>> material_values(const ObjectGroup& group,
+                                                  const ObjectGroup& materials,
+                                                  const std::string& name) {
+    if (!group.has_attribute("material") || !materials.has_attribute(name))
+        return std::nullopt;
+    const Attribute& ids = group.attribute("material");
+    const Attribute& table = materials.attribute(name);
+    if (ids.type() != ElementType::UInt || table.type() != ElementType::Float)
+        return std::nullopt;
+    const auto ids_lock = ids.lock();
+    const auto table_lock = table.lock();
+    std::vector<float> values(ids.size());
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const std::uint32_t id = ids.at<std::uint32_t>(i);
+        // An id past the table (possible only between two commands' uploads) shows as 0.
+        values[i] = id < table.size() ? table.at<float>(id) : 0.f;
+    }
+    return values;
+}
+
 bool drawn_as_spheres(ObjectType type) {
     return type == ObjectType::Sphere || type == ObjectType::SphParticle ||
            type == ObjectType::Sink;

@@ -27,6 +27,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,12 @@ SceneBox scene_box(const DataSet& set);
 
 // Group types drawn as spheres (DEM spheres, SPH particles, LabSphere sinks).
 bool drawn_as_spheres(ObjectType type);
+// The value of each object's material for the Float material attribute `name`, looked up
+// through the group's UInt "material" (visualize a material attribute, thesis §6.5); none when
+// the group or the materials lack them.
+std::optional<std::vector<float>> material_values(const ObjectGroup& group,
+                                                  const ObjectGroup& materials,
+                                                  const std::string& name);
 
 struct RenderStats {
     std::size_t spheres = 0;  // drawn by the last render()

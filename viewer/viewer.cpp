@@ -1,5 +1,6 @@
 #include "viewer/viewer.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -69,8 +70,11 @@ struct PointerState {
     std::vector<double> last_value;  // fine tune: what was last submitted
     double push_scale = 1;
     std::optional<steering::Vec3> last_force;
-    std::optional<steering::SpringBoundary> boundary;
-    steering::Vec3 boundary_applied;  // the displacement the walls were given so far
+    // Move boundary: the target the hands set relative to where it was when the mode began (the
+    // simulator's spring pulls the walls there,
+    // libcompute/simulators/particle/moving_boundary.hpp).
+    steering::Vec3 boundary_target_at_start;
+    std::optional<steering::Vec3> last_boundary_target;
     steering::Vec3 hands_at_start;
     double boundary_scale = 1;
 };
@@ -222,30 +226,36 @@ struct Viewer::Impl {
             apply(render_commands::SetColouring{Colouring{}});
             return;
         }
-        if (command.target == steering::Target::MaterialAttribute) {
-            message(
-                "visualize: material attributes are not drawn yet; an attribute can be "
-                "(e.g. visualize velocity)");
-            return;
-        }
         const DataSet* set = uploaded_set;
         if (!set)
             return;
+        const bool material = command.target == steering::Target::MaterialAttribute;
+        // The range over the drawn objects: their own values, or their materials' (§6.5).
         std::optional<std::pair<float, float>> range;
+        const auto widen = [&range](float lo, float hi) {
+            range = range ? std::pair{std::min(range->first, lo), std::max(range->second, hi)}
+                          : std::pair{lo, hi};
+        };
         for (const ObjectGroup& group : set->groups()) {
-            if (!drawn_as_spheres(group.type()) || !group.has_attribute(command.name))
+            if (!drawn_as_spheres(group.type()))
                 continue;
-            const auto group_range = range_of(group.attribute(command.name));
-            range = range ? std::pair{std::min(range->first, group_range.first),
-                                      std::max(range->second, group_range.second)}
-                          : group_range;
+            if (material) {
+                if (const auto values = material_values(group, set->materials(), command.name);
+                    values && !values->empty())
+                    widen(*std::min_element(values->begin(), values->end()),
+                          *std::max_element(values->begin(), values->end()));
+            } else if (group.has_attribute(command.name)) {
+                const auto group_range = range_of(group.attribute(command.name));
+                widen(group_range.first, group_range.second);
+            }
         }
         if (!range) {
-            message("visualize: no drawn group has the attribute '" + command.name + "'");
+            message(std::string("visualize: no drawn group has the ") +
+                    (material ? "material attribute '" : "attribute '") + command.name + "'");
             return;
         }
         Colouring colouring{command.name, float(command.from.value_or(range->first)),
-                            float(command.to.value_or(range->second))};
+                            float(command.to.value_or(range->second)), material};
         apply(render_commands::SetColouring{colouring});
     }
 
@@ -317,22 +327,14 @@ struct Viewer::Impl {
                 break;
             }
             case PointerMode::MoveBoundary: {
-                // The boundary is the plane groups' walls, moved as selected objects: the
-                // language must know the plane type for "select all planes".
-                bool selectable = false;
-                for (const auto& type : session->vocabulary().types)
-                    if (type.name == to_string(ObjectType::Plane))
-                        for (const steering::Word& word : type.attributes)
-                            selectable |= word.key == steering::kSelectionAttribute;
-                if (!selectable) {
-                    message(
-                        "move boundary: the walls (plane groups) cannot be selected in "
-                        "this data set, so they cannot be moved");
+                const auto target = parameter_value("boundary_target");
+                if (!target || target->size() != 3) {
+                    message("move boundary: this data set has no parameter 'boundary_target'");
                     pointer.mode = PointerMode::None;
                     input.set_pointer_mode(false);
                     return;
                 }
-                pointer.boundary.emplace(steering::Vec3{});
+                pointer.boundary_target_at_start = {(*target)[0], (*target)[1], (*target)[2]};
                 pointer.hands_at_start = 0.5 * (body.left_hand + body.right_hand);
                 pointer.boundary_scale = settings_.boundary_scale * renderer.scene_box().radius();
                 break;
@@ -469,23 +471,20 @@ struct Viewer::Impl {
                 break;
             }
             case PointerMode::MoveBoundary: {
+                // The hands set the spring's target; the simulator moves the walls toward it
+                // step by step, with the velocity their contacts see (thesis §6.4).
                 const steering::Vec3 hands = 0.5 * (body.left_hand + body.right_hand);
-                pointer.boundary->set_target(steering::view_to_world(
-                    basis, pointer.boundary_scale * (hands - pointer.hands_at_start)));
-                pointer.boundary->update(dt);
-                // The walls follow the spring: their points move by the displacement's change.
-                const steering::Vec3 delta =
-                    pointer.boundary->position() - pointer.boundary_applied;
-                const double parts[3] = {delta.x, delta.y, delta.z};
-                static constexpr const char* views[] = {"point.x", "point.y", "point.z"};
-                bool moved = false;
-                for (int i = 0; i < 3; ++i)
-                    if (std::abs(parts[i]) > 1e-6 * std::max(1.f, renderer.scene_box().radius())) {
-                        modify(steering::Target::Attribute, views[i], Op::Add, {parts[i]});
-                        moved = true;
-                    }
-                if (moved)
-                    pointer.boundary_applied = pointer.boundary->position();
+                const steering::Vec3 target =
+                    pointer.boundary_target_at_start +
+                    steering::view_to_world(
+                        basis, pointer.boundary_scale * (hands - pointer.hands_at_start));
+                const double resolution = 1e-4 * std::max(1.f, renderer.scene_box().radius());
+                if (!pointer.last_boundary_target ||
+                    length(target - *pointer.last_boundary_target) > resolution) {
+                    modify(steering::Target::Parameter, "boundary_target", Op::Assign,
+                           {target.x, target.y, target.z});
+                    pointer.last_boundary_target = target;
+                }
                 break;
             }
             case PointerMode::FineTune: {

@@ -93,6 +93,12 @@ typedef struct vp_contact_params {
 typedef struct vp_dem_params {
     vp_float4 gravity;        /* xyz */
     vp_float4 external_force; /* xyz, added to every sphere */
+    /* The moving boundary (libcompute/simulators/particle/moving_boundary.hpp): every wall is
+     * displaced by offset + offset_low (a compensated pair, like positions) and moves with
+     * boundary_velocity, which its contacts see in v_rel. All zero: walls at rest. */
+    vp_float4 boundary_offset;
+    vp_float4 boundary_offset_low;
+    vp_float4 boundary_velocity;
     vp_float dt;
     vp_float half_dt;
     vp_uint sphere_count;

@@ -68,19 +68,24 @@ inline void gather_sphere_contacts(const sphere_state* s, uint i, __global const
 }
 
 /* Adds the contacts with the walls (ascending): the plane through wall_point with unit normal
- * wall_normal into the domain touches the sphere when its centre is closer than R. */
+ * wall_normal into the domain, displaced by the moving boundary's offset, touches the sphere
+ * when its centre is closer than R; its velocity enters v_rel (thesis §6.4). */
 inline void gather_wall_contacts(const sphere_state* s, __global const float4* wall_point,
                                  __global const float4* wall_normal,
-                                 __global const uint* wall_material, uint wall_count, float3* f,
-                                 float3* t, float* worst) {
-    for (uint k = 0; k < wall_count; ++k) {
+                                 __global const uint* wall_material, const vp_dem_params* params,
+                                 float3* f, float3* t, float* worst) {
+    const float3 offset = params->boundary_offset.xyz, offset_low = params->boundary_offset_low.xyz;
+    const float3 v_rel = s->v - params->boundary_velocity.xyz;
+    for (uint k = 0; k < params->wall_count; ++k) {
         const float3 n = wall_normal[k].xyz;
-        /* (hi - p) is exact for a nearby wall point; lo adds the remainder. */
-        const float height = dot((s->hi - wall_point[k]).xyz + s->lo.xyz, n);
+        /* (hi - p) is exact for a nearby wall point; the offset and lo add the remainders
+         * (with the boundary at rest both are exactly what they were without it). */
+        const float height =
+            dot(((s->hi - wall_point[k]).xyz - offset) + (s->lo.xyz - offset_low), n);
         const float overlap = s->r - height;
         if (!(overlap > 0.0f))
             continue;
-        add_contact(n, overlap, s->v, s->r * s->w, s->r, s->pair_row[wall_material[k]], f, t);
+        add_contact(n, overlap, v_rel, s->r * s->w, s->r, s->pair_row[wall_material[k]], f, t);
         *worst = fmax(*worst, overlap / s->r);
     }
 }
@@ -128,8 +133,7 @@ __kernel void dem_wall_collisions(
     float3 f = force[i].xyz;
     float3 t = torque[i].xyz;
     float worst = max_overlap[i];
-    gather_wall_contacts(&s, wall_point, wall_normal, wall_material, params.wall_count, &f, &t,
-                         &worst);
+    gather_wall_contacts(&s, wall_point, wall_normal, wall_material, &params, &f, &t, &worst);
     force[i] = (float4)(f, 0.0f);
     torque[i] = (float4)(t, 0.0f);
     max_overlap[i] = worst;
@@ -172,8 +176,7 @@ __kernel void dem_forces(__global const float4* position, __global const float4*
     gather_sphere_contacts(&s, i, position, position_low, velocity, angular_velocity, radius,
                            material, neighbour_counts, neighbours, neighbour_capacity, &f, &t,
                            &worst);
-    gather_wall_contacts(&s, wall_point, wall_normal, wall_material, params.wall_count, &f, &t,
-                         &worst);
+    gather_wall_contacts(&s, wall_point, wall_normal, wall_material, &params, &f, &t, &worst);
     force[i] = (float4)(f + body_force(mass[i], &params), 0.0f);
     torque[i] = (float4)(t, 0.0f);
     max_overlap[i] = worst;

@@ -197,16 +197,18 @@ __kernel void dem_fast_leave(__global const float* state, __global const float* 
 
 /* At a neighbour-list build, per group g of VW spheres:
  * - the positions the broad phase reads (float4 pairs) and those of the build (skin rule);
- * - the group's wall list: the walls some lane is closer to than R + skin; with the rebuild at
- *   a displacement of skin/2 no other wall can touch a lane before the next build.
+ * - the group's wall list: the walls (displaced by the moving boundary's `boundary_offset`)
+ *   some lane is closer to than R + skin; with the rebuild at a displacement of skin/2 of a
+ *   sphere or of the boundary (the host's rule) no other wall can touch a lane before the next
+ *   build.
  *   group_walls[g * (wall_count + 1)] is the count, the indices follow in ascending order.
  * Positions only: the broad phase runs after this kernel. */
 __kernel void dem_fast_prepare_lists(__global const float* state, __global const float* properties,
                                      __global float4* position, __global float4* position_low,
                                      __global float* built, __global const float4* wall_point,
                                      __global const float4* wall_normal, __global uint* group_walls,
-                                     const uint wall_count, const float skin, const uint count,
-                                     const uint pitch) {
+                                     const uint wall_count, const float4 boundary_offset,
+                                     const float skin, const uint count, const uint pitch) {
     const uint g = get_global_id(0);
     if (g * VW >= pitch - 2 * VW)
         return;
@@ -231,7 +233,7 @@ __kernel void dem_fast_prepare_lists(__global const float* state, __global const
     __global uint* list = group_walls + (size_t)g * (wall_count + 1);
     uint n = 0;
     for (uint k = 0; k < wall_count; ++k) {
-        const float4 p = wall_point[k], nrm = wall_normal[k];
+        const float4 p = wall_point[k] + boundary_offset, nrm = wall_normal[k];
         const vfloat height =
             ((hx - p.x) + lx) * nrm.x + ((hy - p.y) + ly) * nrm.y + ((hz - p.z) + lz) * nrm.z;
         /* NaN positions keep the wall (the guard reports them). */
@@ -471,11 +473,16 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
     /* ---- walls of this group (ascending): each wall's data is the same for all lanes ---- */
     __global const uint* walls = group_walls + (size_t)g * (params.wall_count + 1);
     const uint wall_entries = walls[0];
+    /* The moving boundary: walls displaced by the offset pair, v_rel against their velocity
+     * (as gather_wall_contacts in dem.cl). */
+    const float4 oh = params.boundary_offset, ol = params.boundary_offset_low;
+    const float4 vb = params.boundary_velocity;
     for (uint e = 0; e < wall_entries; ++e) {
         const uint k = walls[1 + e];
         const float4 p = wall_point[k], n = wall_normal[k];
-        const vfloat height =
-            ((s.hx - p.x) + s.lx) * n.x + ((s.hy - p.y) + s.ly) * n.y + ((s.hz - p.z) + s.lz) * n.z;
+        const vfloat height = (((s.hx - p.x) - oh.x) + (s.lx - ol.x)) * n.x +
+                              (((s.hy - p.y) - oh.y) + (s.ly - ol.y)) * n.y +
+                              (((s.hz - p.z) - oh.z) + (s.lz - ol.z)) * n.z;
         const vfloat overlap = s.r - height;
         const vint active = live & (overlap > 0.0f);
         if (!any_lane(active))
@@ -489,10 +496,21 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
             kn = GATHER_FIELD(pairs, pi, x), cn = GATHER_FIELD(pairs, pi, y);
             ct = GATHER_FIELD(pairs, pi, z), mu = GATHER_FIELD(pairs, pi, w);
         }
-        const lanes_contact contact = {
-            (vfloat)(n.x), (vfloat)(n.y), (vfloat)(n.z), overlap, s.vx, s.vy, s.vz,
-            s.sx,          s.sy,          s.sz,          kn,      cn,   ct,   mu,
-            active};
+        const lanes_contact contact = {(vfloat)(n.x),
+                                       (vfloat)(n.y),
+                                       (vfloat)(n.z),
+                                       overlap,
+                                       s.vx - vb.x,
+                                       s.vy - vb.y,
+                                       s.vz - vb.z,
+                                       s.sx,
+                                       s.sy,
+                                       s.sz,
+                                       kn,
+                                       cn,
+                                       ct,
+                                       mu,
+                                       active};
         add_contacts(&contact, &s.r, &fx, &fy, &fz, &tx, &ty, &tz);
         if (worst_floor < 0.0f || any_lane(active & (overlap > worst_floor * s.r)))
             worst = active ? VFMAX(worst, overlap / s.r) : worst;

@@ -94,23 +94,4 @@ std::vector<double> FineTune::value(const Vec3& hand) const {
     return value;
 }
 
-SpringBoundary::SpringBoundary(const Vec3& position, Spring spring)
-    : spring_(spring), position_(position), target_(position) {}
-
-void SpringBoundary::update(double dt) {
-    if (!(dt > 0) || !std::isfinite(dt))
-        return;
-    // Semi-implicit Euler is stable for ω h well below 2 (ω = √k): a frame's dt (up to 0.1 s,
-    // ω h = 1 with the defaults) is split into steps of at most 0.1/ω.
-    const double omega = std::sqrt(std::max(spring_.stiffness, 0.0));
-    const int steps = omega > 0 ? int(std::min(1e4, std::ceil(dt * omega / 0.1 - 1e-9))) : 1;
-    const double h = dt / std::max(steps, 1);
-    for (int i = 0; i < std::max(steps, 1); ++i) {
-        const Vec3 acceleration =
-            spring_.stiffness * (target_ - position_) - spring_.damping * velocity_;
-        velocity_ += h * acceleration;
-        position_ += h * velocity_;
-    }
-}
-
 }  // namespace viper::steering

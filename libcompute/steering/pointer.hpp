@@ -7,8 +7,9 @@
 //   - gravity that follows the camera (§6.4, figure 24): a base gravity in view space, turned
 //     into world space with the camera's basis, unless frozen;
 //   - push (§6.4): an external force along the right hand's offset from the chest;
-//   - move boundary (§6.4): a spring pulls the boundary toward the hands' target, so the
-//     boundary has a velocity as well as a position;
+//   - move boundary (§6.4): the hands set the target that the simulators' boundary spring pulls
+//     the walls to (libcompute/simulators/particle/moving_boundary.hpp), so the walls move with
+//     the velocity their contacts see;
 //   - fine tune (§6.5, figure 25): the hand's movement since the command adjusts a value.
 //
 // Vectors in "view space" are in the camera's frame (tracked_body.hpp); "world space" is the
@@ -96,29 +97,6 @@ class FineTune {
     std::vector<double> start_value_;
     Vec3 start_hand_;
     double sensitivity_;
-};
-
-// Move boundary (§6.4): the boundary is a mass on a spring whose other end is the target the
-// hands define, x'' = k (target − x) − c x', integrated semi-implicitly (the velocity first, then
-// the position with the new velocity), so the boundary has the velocity its movement implies.
-// The default damping 2√k is critical: the boundary reaches the target without overshoot.
-struct Spring {
-    double stiffness = 100;  // k, 1/s²
-    double damping = 20;     // c, 1/s
-};
-class SpringBoundary {
-  public:
-    explicit SpringBoundary(const Vec3& position, Spring spring = {});
-    void set_target(const Vec3& target) { target_ = target; }
-    // Advances by dt seconds, in steps of at most 0.1/√k (dt ≤ 0 or not finite: nothing).
-    void update(double dt);
-    const Vec3& position() const { return position_; }
-    const Vec3& velocity() const { return velocity_; }
-    const Vec3& target() const { return target_; }
-
-  private:
-    Spring spring_;
-    Vec3 position_, velocity_, target_;
 };
 
 }  // namespace viper::steering

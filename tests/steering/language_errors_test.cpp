@@ -62,8 +62,9 @@ const std::vector<ErrorCase>& error_cases() {
         {Words::Dem, "select 16 spheres with velocity dot x larger",
          "'select 16 spheres with velocity dot x larger' is incomplete; expected than"},
         {Words::Dem, "double",
-         "'double' is incomplete; expected the, material or a parameter or attribute (domain "
-         "max, domain min, dt, external force, gravity, ...)"},
+         "'double' is incomplete; expected the, material or a parameter or attribute "
+         "(boundary max speed, boundary offset, boundary offset low, boundary response time, "
+         "boundary target, ...)"},
         {Words::Dem, "set the time step to",
          "'set the time step to' is incomplete; expected numbers with commas or a number"},
         {Words::Dem, "increase the time step",

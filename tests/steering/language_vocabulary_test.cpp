@@ -93,8 +93,11 @@ TEST(LanguageVocabulary, TheSimulatorsDataSets) {
     EXPECT_EQ(keys(dem.material_attributes),
               (std::vector<std::string>{"density", "stiffness", "normal_damping",
                                         "tangential_damping", "friction"}));
-    EXPECT_EQ(keys(dem.parameters), (std::vector<std::string>{"domain_max", "domain_min", "dt",
-                                                              "external_force", "gravity"}));
+    EXPECT_EQ(
+        keys(dem.parameters),
+        (std::vector<std::string>{"boundary_max_speed", "boundary_offset", "boundary_offset_low",
+                                  "boundary_response_time", "boundary_target", "boundary_velocity",
+                                  "domain_max", "domain_min", "dt", "external_force", "gravity"}));
     const Vocabulary sph = vocabularies::sph_words();
     ASSERT_TRUE(type(sph, "sph_particle"));
     EXPECT_TRUE(type(sph, "sph_particle")->can_add);

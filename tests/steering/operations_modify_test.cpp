@@ -82,7 +82,9 @@ TEST(ModifyParameter, RefusesWhatDoesNotFitAndChangesNothing) {
         [&] {
             apply(set, Modify{Target::Parameter, "tim_step", Op::Mul, {2}});
         },
-        "no parameter 'tim_step' (parameters: domain_max, domain_min, dt,");
+        "no parameter 'tim_step' (parameters: boundary_max_speed, boundary_offset, "
+        "boundary_offset_low, boundary_response_time, boundary_target, boundary_velocity, "
+        "domain_max, domain_min, dt,");
     expect_error(
         [&] {
             apply(set, Modify{Target::Parameter, "dt", Op::Div, {0}});

@@ -178,59 +178,5 @@ TEST(FineTune, AVectorTakesUpToThreeComponentsOfTheDelta) {
     EXPECT_EQ(four.value(start + Vec3{1, 1, 1}), (std::vector<double>{2, 3, 4, 4}));
 }
 
-// Critically damped (c = 2√k, ω = √k) from rest at x0 toward the target T: with d = x − T,
-// d(t) = d0 (1 + ω t) e^{−ω t} and v(t) = −ω² d0 t e^{−ω t}.
-TEST(SpringBoundary, FollowsTheCriticallyDampedResponseWithItsVelocity) {
-    const double omega = 10;
-    SpringBoundary boundary({0, 0, 0}, Spring{.stiffness = omega * omega, .damping = 2 * omega});
-    const Vec3 target{1, -2, 0};
-    boundary.set_target(target);
-    const double dt = 1e-4;
-    double max_position_error = 0, max_velocity_error = 0, peak_speed = 0;
-    for (int i = 1; i <= 5000; ++i) {  // 0.5 s = 5 time constants
-        boundary.update(dt);
-        const double t = i * dt;
-        const double decay = std::exp(-omega * t);
-        const Vec3 d0 = Vec3{0, 0, 0} - target;
-        const Vec3 position = target + (1 + omega * t) * decay * d0;
-        const Vec3 velocity = (-omega * omega * t * decay) * d0;
-        max_position_error = std::max(max_position_error, length(boundary.position() - position));
-        max_velocity_error = std::max(max_velocity_error, length(boundary.velocity() - velocity));
-        peak_speed = std::max(peak_speed, length(velocity));
-        // Critical damping: never past the target.
-        EXPECT_LE(boundary.position().x, target.x + 1e-12);
-    }
-    // Semi-implicit Euler is first order: its error is about ω dt = 1e-3 of the scale (|d0| for
-    // the position, the peak speed ω |d0| / e for the velocity); 2e-3 allows twice that.
-    EXPECT_LT(max_position_error, 2e-3 * length(target));
-    EXPECT_LT(max_velocity_error, 2e-3 * peak_speed);
-    EXPECT_NEAR(peak_speed, omega * length(target) / std::exp(1.0), 1e-3);  // at t = 1/ω
-}
-
-TEST(SpringBoundary, ALongFrameIsSplitIntoStableStepsAndStillFollowsTheResponse) {
-    // One update of 0.5 s (ω dt = 5: a single semi-implicit step would overshoot wildly) is
-    // 50 steps of 0.01 s; their first-order error stays near ω h = 0.1 of the scale.
-    SpringBoundary boundary({0, 0, 0});
-    boundary.set_target({1, 0, 0});
-    boundary.update(0.5);
-    const double expected = 1 - (1 + 5.0) * std::exp(-5.0);  // d(t) = d0 (1 + ω t) e^{-ω t}
-    EXPECT_NEAR(boundary.position().x, expected, 0.05);
-    EXPECT_LE(boundary.position().x, 1.0);
-}
-
-TEST(SpringBoundary, RestsAtItsTargetAndIgnoresBadTimeSteps) {
-    SpringBoundary boundary({1, 2, 3});
-    boundary.update(0.1);
-    expect_near(boundary.position(), {1, 2, 3});
-    expect_near(boundary.velocity(), {0, 0, 0});
-    boundary.set_target({2, 2, 3});
-    boundary.update(-1);
-    boundary.update(std::nan(""));
-    expect_near(boundary.position(), {1, 2, 3});
-    boundary.update(0.01);  // v = dt k (T − x) = 0.01 · 100 · 1 = 1, then x += dt v
-    expect_near(boundary.velocity(), {1, 0, 0});
-    expect_near(boundary.position(), {1.01, 2, 3});
-}
-
 }  // namespace
 }  // namespace viper::steering

@@ -5,6 +5,8 @@
 // the simulator is a still one whose data the steering session changes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "libcompute/steering/operations.hpp"
 #include "libcompute/steering/pointer.hpp"
 #include "viewer/viewer.hpp"
@@ -18,7 +20,7 @@ using namespace viper::testing;
 // A simulator whose step changes nothing: only steering commands change its data.
 class StillSimulator final : public Simulator {
   public:
-    StillSimulator() : Simulator("still") {
+    explicit StillSimulator(bool movable_boundary = true) : Simulator("still") {
         DataSet set = make_scene({{{0.f, 0.f, 0.f}, 0.5f}, {{2.f, 0.f, 0.f}, 0.5f}});
         add_domain(set, {-3.f, -3.f, -3.f}, {3.f, 3.f, 3.f});
         add_wall(set, {-3.f, 0.f, 0.f}, {1.f, 0.f, 0.f});
@@ -27,6 +29,8 @@ class StillSimulator final : public Simulator {
         set.parameters().add("dt", 1e-3f);
         set.parameters().add("gravity", Float3{0.f, -9.81f, 0.f});
         set.parameters().add("external_force", Float3{});
+        if (movable_boundary)
+            set.parameters().add("boundary_target", Float3{0.5f, 0.f, 0.f});
         data_sets().add(std::move(set));
         control_sequence().register_step("nothing", [] {});
         control_sequence().program({"nothing"});
@@ -153,21 +157,36 @@ TEST(SteeringViewer, FineTuneOnAttributesAddsTheChangeToTheSelectedObjects) {
     EXPECT_EQ(simulator.velocity(1), Float3{});
 }
 
-// Move boundary moves the walls as selected objects (the spring's displacement added to their
-// points); where the language cannot select them it says so and changes nothing.
-TEST(SteeringViewer, MoveBoundaryNamesWhyTheWallsCannotMove) {
+// Move boundary sets the target of the simulator's boundary spring: where it was when the
+// command came, plus the hands' mean movement times the scene's radius, turned to world space.
+TEST(SteeringViewer, MoveBoundarySetsTheSpringsTargetFromTheHands) {
     StillSimulator simulator;
     InputActions moved;
     moved.body = steering::rest_pose();
     moved.body->left_hand += steering::Vec3{0.1, 0, 0};
+    moved.body->right_hand += steering::Vec3{0.1, 0.2, 0};
+    // Seen from +x looking at the origin: view x is world -z, view y is world y.
+    const auto camera = viewer::camera_looking_at({10.f, 0.f, 0.f}, {0.f, 0.f, 0.f});
+    run(simulator, {saying("move boundary"), moved, {}}, camera);
+    const double radius = std::sqrt(3.0) * 3;  // the domain [-3, 3]^3's bounding sphere
+    const auto target = simulator.parameter("boundary_target");
+    EXPECT_NEAR(target[0], 0.5, 1e-5);
+    EXPECT_NEAR(target[1], radius * 0.1, 1e-5);  // the mean of 0 and 0.2
+    EXPECT_NEAR(target[2], radius * -0.1, 1e-5);
+    EXPECT_EQ(simulator.wall_point(0), (Float3{-3.f, 0.f, 0.f})) << "walls move in the simulator";
+}
+
+TEST(SteeringViewer, MoveBoundaryNamesWhyADataSetsWallsCannotMove) {
+    StillSimulator simulator(false);
+    InputActions moved;
+    moved.body = steering::rest_pose();
     moved.body->right_hand += steering::Vec3{0.1, 0, 0};
     ::testing::internal::CaptureStderr();
     run(simulator, {saying("move boundary"), moved, {}, {}});
     const std::string log = ::testing::internal::GetCapturedStderr();
-    EXPECT_NE(log.find("move boundary: the walls (plane groups) cannot be selected"),
+    EXPECT_NE(log.find("move boundary: this data set has no parameter 'boundary_target'"),
               std::string::npos)
         << log;
-    EXPECT_EQ(simulator.wall_point(0), (Float3{-3.f, 0.f, 0.f}));
 }
 
 // The world gravity that looks like `g` looked from `from`, seen from `to` (§6.4, figure 24).

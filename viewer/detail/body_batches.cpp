@@ -16,9 +16,7 @@ constexpr GLuint kPosition = 0, kRadius = 1, kOrientation = 2, kValue = 3, kHalf
 
 // Uploads an attribute's storage (a view's base storage) as it is: Float3 keeps its 16-byte
 // layout, so no element is touched on the CPU. Returns the bytes copied.
-std::size_t upload_attribute(Buffer& buffer, const Attribute& attribute) {
-    const auto lock = attribute.lock();
-    const std::size_t bytes = attribute.byte_size();
+std::size_t upload_bytes(Buffer& buffer, const void* data, std::size_t bytes) {
     if (buffer.id == 0)
         glGenBuffers(1, &buffer.id);
     glBindBuffer(GL_ARRAY_BUFFER, buffer.id);
@@ -28,9 +26,14 @@ std::size_t upload_attribute(Buffer& buffer, const Attribute& attribute) {
         glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(buffer.capacity), nullptr, GL_DYNAMIC_DRAW);
     }
     if (bytes > 0) {
-        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(bytes), attribute.bytes());
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(bytes), data);
     }
     return bytes;
+}
+
+std::size_t upload_attribute(Buffer& buffer, const Attribute& attribute) {
+    const auto lock = attribute.lock();
+    return upload_bytes(buffer, attribute.bytes(), attribute.byte_size());
 }
 
 // Copies `attribute` (Float: one component; Float3, Float4, Quaternion: four, 16 bytes apart) as
@@ -66,6 +69,16 @@ std::size_t upload_in_place(Buffer& buffer, const Attribute& attribute, GLuint l
                           // GL takes the offset into the bound buffer as a pointer.
                           reinterpret_cast<const void*>(  // NOLINT(performance-no-int-to-ptr)
                               attribute.byte_offset()));
+    glEnableVertexAttribArray(location);
+    return bytes;
+}
+
+// Copies one float per object as the vertex attribute at `location`; shortens `count`.
+std::size_t upload_values(Buffer& buffer, const std::vector<float>& values, GLuint location,
+                          std::size_t& count) {
+    count = std::min(count, values.size());
+    const std::size_t bytes = upload_bytes(buffer, values.data(), values.size() * sizeof(float));
+    glVertexAttribPointer(location, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
     glEnableVertexAttribArray(location);
     return bytes;
 }
@@ -202,7 +215,7 @@ std::size_t BodyBatches::upload(const DataSet& set, const RenderSettings& settin
                                   : group.type() == ObjectType::Cylinder ? BodyKind::Cylinder
                                   : group.type() == ObjectType::Box      ? BodyKind::Box
                                                                          : BodyKind::Sphere;
-            bytes += upload_bodies(group, kind, settings, measure_radius);
+            bytes += upload_bodies(group, set.materials(), kind, settings, measure_radius);
             if (bodies_.count(group.name())) {
                 auto& batch = bodies_[group.name()];
                 batch.sink = group.type() == ObjectType::Sink;
@@ -223,6 +236,12 @@ std::size_t BodyBatches::upload(const DataSet& set, const RenderSettings& settin
     prune(wedges_, seen_wedges);
     // Wedges are clipped by the outer sphere of the double-sphere boundary (docs/labsphere.md).
     const auto& parameters = set.parameters();
+    boundary_offset_ = glm::vec3(0.f);
+    for (const char* part : {"boundary_offset", "boundary_offset_low"})
+        if (parameters.has(part) && parameters.get(part).type() == ElementType::Float3) {
+            const auto v = parameters.as<Float3>(part);
+            boundary_offset_ += glm::vec3(v.x, v.y, v.z);
+        }
     boundary_radius_ = 0.f;
     if (parameters.has("double_sphere_centre") && parameters.has("double_sphere_outer_radius")) {
         const auto centre = parameters.as<Float3>("double_sphere_centre");
@@ -257,8 +276,9 @@ std::size_t BodyBatches::upload_tank_walls(const DataSet& set,
     return bytes;
 }
 
-std::size_t BodyBatches::upload_bodies(const ObjectGroup& group, BodyKind kind,
-                                       const RenderSettings& settings, bool measure_radius) {
+std::size_t BodyBatches::upload_bodies(const ObjectGroup& group, const ObjectGroup& materials,
+                                       BodyKind kind, const RenderSettings& settings,
+                                       bool measure_radius) {
     const Colouring& colouring = settings.colouring;
     const Attribute* position = find_attribute(group, "position", ElementType::Float3);
     if (!position)
@@ -310,7 +330,12 @@ std::size_t BodyBatches::upload_bodies(const ObjectGroup& group, BodyKind kind,
 
     batch.value_components = 0;
     glDisableVertexAttribArray(kValue);
-    if (!colouring.attribute.empty() && group.has_attribute(colouring.attribute)) {
+    if (colouring.material) {
+        if (const auto values = material_values(group, materials, colouring.attribute)) {
+            bytes += upload_values(batch.value, *values, kValue, count);
+            batch.value_components = 1;
+        }
+    } else if (!colouring.attribute.empty() && group.has_attribute(colouring.attribute)) {
         const Attribute& value = group.attribute(colouring.attribute);
         bytes += upload_in_place(batch.value, value, kValue, count);
         batch.value_components = int(component_count(value.type()));
@@ -421,6 +446,7 @@ std::size_t BodyBatches::draw_planes(const View& view, const SceneBox& box,
     planes_.set("view_projection", view.view_projection);
     planes_.set("domain_min", box.min);
     planes_.set("domain_max", box.max);
+    planes_.set("boundary_offset", boundary_offset_);
     planes_.set("plane_colour", settings.plane_colour);
     planes_.set("plane_opacity", settings.plane_opacity);
     planes_.set("edge_width", 0.004f * glm::length(box.max - box.min));

@@ -101,7 +101,7 @@ class BodyBatches {
     bool any_selection() const { return any_selection_; }  // a group has the selection attribute
 
   private:
-    std::size_t upload_bodies(const ObjectGroup& group, BodyKind kind,
+    std::size_t upload_bodies(const ObjectGroup& group, const ObjectGroup& materials, BodyKind kind,
                               const RenderSettings& settings, bool measure_radius);
     std::size_t upload_wedges(const ObjectGroup& group);
     std::size_t upload_planes(const ObjectGroup& group);
@@ -167,6 +167,8 @@ class BodyBatches {
     std::map<std::string, WedgeBatch, std::less<>> wedges_;
     glm::vec3 boundary_centre_{0.f};
     float boundary_radius_ = 0.f;  // the double-sphere boundary's outer radius, 0: none
+    glm::vec3 boundary_offset_{
+        0.f};  // the moving boundary's displacement: every wall is drawn moved
     float max_radius_ = 0.f;
     bool any_selection_ = false;
 };

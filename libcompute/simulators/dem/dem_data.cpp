@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "libcompute/runtime/error.hpp"
+#include "libcompute/simulators/particle/moving_boundary.hpp"
 
 namespace viper::dem {
 
@@ -71,6 +72,7 @@ DataSet& make_dem_data_set(DataSet& data_set, const StepParameters& p) {
     parameters.add("external_force", to_float3(p.external_force), kSim);
     parameters.add("domain_min", to_float3(p.domain_min));
     parameters.add("domain_max", to_float3(p.domain_max));
+    add_moving_boundary_parameters(parameters);
     auto& materials = data_set.materials();
     const Material defaults;
     materials.add_attribute("density", ElementType::Float, defaults.density);
@@ -315,6 +317,8 @@ void validate_dem_data_set(const DataSet& set, std::string_view spheres_name,
         if (const auto problem = finite_problem(components(parameters.value(vector)));
             !problem.empty())
             check.fail("", vector, std::nullopt, problem);
+    if (const auto boundary = moving_boundary_problem(parameters); !boundary.problem.empty())
+        check.fail("", boundary.parameter, std::nullopt, boundary.problem);
     const auto lower = parameters.as<Float3>("domain_min"),
                upper = parameters.as<Float3>("domain_max");
     if (!(lower.x < upper.x && lower.y < upper.y && lower.z < upper.z))

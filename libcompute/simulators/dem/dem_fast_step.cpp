@@ -23,6 +23,21 @@ cl_float4 to_cl(const Float3& v) {
     return cl_float4{{v.x, v.y, v.z, 0.f}};
 }
 
+// The moving boundary's displacement as one vector (for the wall lists, which have a skin).
+cl_float4 boundary_offset(const vp_dem_params& params) {
+    const auto &hi = params.boundary_offset.s, &lo = params.boundary_offset_low.s;
+    return cl_float4{{hi[0] + lo[0], hi[1] + lo[1], hi[2] + lo[2], 0.f}};
+}
+
+// The wall lists hold for a boundary displacement below skin/2 since they were made (with the
+// spheres' own skin/2, the skin in all).
+bool boundary_left_lists(const cl_float4& now, const cl_float4& at_build, float skin) {
+    const float dx = now.s[0] - at_build.s[0], dy = now.s[1] - at_build.s[1],
+                dz = now.s[2] - at_build.s[2];
+    const float moved = dx * dx + dy * dy + dz * dz;
+    return moved != 0.0f && !(moved < 0.25f * skin * skin);
+}
+
 }  // namespace
 
 DemFastStep::DemFastStep(ComputeContext& context, unsigned width)
@@ -95,11 +110,13 @@ void DemFastStep::enter(const DemFastBinding& b, const vp_dem_params& params) {
     rebuild_ = true;  // lists for x(n+1)
 }
 
-void DemFastStep::prepare_lists(const DemFastBinding& b, Broadphase& broadphase) {
+void DemFastStep::prepare_lists(const DemFastBinding& b, const vp_dem_params& params,
+                                Broadphase& broadphase) {
     auto& kernels = context_.kernels();
+    boundary_at_build_ = boundary_offset(params);
     kernels.set_args(prepare_, state_[current_], properties_, list_position_, list_position_low_,
-                     built_, b.wall_point, b.wall_normal, group_walls_, b.walls, b.settings.skin,
-                     b.spheres, pitch_);
+                     built_, b.wall_point, b.wall_normal, group_walls_, b.walls, boundary_at_build_,
+                     b.settings.skin, b.spheres, pitch_);
     kernels.enqueue_elements(prepare_, groups_, VP_PARTICLE_LOCAL_SIZE);
     broadphase.build({list_position_, list_position_low_, b.radius, b.spheres}, b.settings);
     rebuild_ = false;
@@ -122,9 +139,12 @@ DemFastStatus DemFastStep::step(const DemFastBinding& b, const vp_dem_params& pa
     DemFastStatus status;
     if (b.spheres == 0)
         return status;
+    if (b.walls > 0 &&
+        boundary_left_lists(boundary_offset(params), boundary_at_build_, b.settings.skin))
+        rebuild_ = true;
     status.rebuilt_lists = rebuild_;
     if (rebuild_)
-        prepare_lists(b, broadphase);
+        prepare_lists(b, params, broadphase);
 
     launch_step(b, params, limits, broadphase, current_, false);
     vp_uint values[4];

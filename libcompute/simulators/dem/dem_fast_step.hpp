@@ -78,7 +78,8 @@ class DemFastStep {
 
   private:
     void reserve(const DemFastBinding& binding);
-    void prepare_lists(const DemFastBinding& binding, Broadphase& broadphase);
+    void prepare_lists(const DemFastBinding& binding, const vp_dem_params& params,
+                       Broadphase& broadphase);
     void launch_step(const DemFastBinding& binding, const vp_dem_params& params,
                      const DemFastLimits& limits, const Broadphase& broadphase, int from,
                      bool forces_only);
@@ -97,7 +98,8 @@ class DemFastStep {
     std::uint32_t offset_capacity_ = 0;  // entries per group offset list
     int current_ = 0;                    // state_[current_] holds P(n+1)
     bool entered_ = false, stepped_ = false, rebuild_ = true;
-    struct LastStep {  // what leave() needs to evaluate the last step's forces again
+    cl_float4 boundary_at_build_{};  // the moving boundary's offset when the wall lists were made
+    struct LastStep {                // what leave() needs to evaluate the last step's forces again
         vp_dem_params params{};
         DemFastLimits limits;
         const Broadphase* broadphase = nullptr;

@@ -151,6 +151,7 @@ void half_kick(ReferenceSystem<Real>& s) {
 // is the exact sum of the rounded increments; double: the plain centre (lo stays 0).
 template <class Real>
 void open_step(ReferenceSystem<Real>& s) {
+    advance(s.boundary, s.spring, static_cast<float>(s.dt));  // the walls of step n + 1
     for (std::size_t i = 0; i < s.size(); ++i) {
         if constexpr (std::is_same_v<Real, float>)
             reference::advance_position(s.position[i], s.position_low[i], s.velocity[i], s.force[i],
@@ -283,6 +284,8 @@ ReferenceSystem<Real> load_reference(const DataSet& data_set, std::string_view s
     s.dt = static_cast<Real>(parameters.as<float>("dt"));
     s.gravity = to_vec<Real>(parameters.as<Float3>("gravity"));
     s.external_force = to_vec<Real>(parameters.as<Float3>("external_force"));
+    s.boundary = read_moving_boundary(parameters);
+    s.spring = read_boundary_spring(parameters);
     return s;
 }
 
@@ -329,6 +332,7 @@ void store_reference(const ReferenceSystem<Real>& s, DataSet& data_set,
     }
     spheres.mark_all_dirty();
     walls.mark_all_dirty();
+    write_moving_boundary(data_set.parameters(), s.boundary);
 }
 
 // ---- contacts ----
@@ -357,8 +361,11 @@ ContactForce<Real> sphere_contact(const ReferenceSystem<Real>& s, std::size_t i,
 template <class Real>
 ContactForce<Real> wall_contact(const ReferenceSystem<Real>& s, std::size_t i, std::size_t w) {
     const Vec3<Real>& n = s.wall_normal[w];
-    // x_i − p with the compensated centre: (hi − p) + lo.
-    const Vec3<Real> d = (s.position[i] - s.wall_point[w]) + s.position_low[i];
+    // x_i − (p + offset) with the compensated centre and offset: ((hi − p) − oh) + (lo − ol).
+    const Vec3<Real> offset = to_vec<Real>(s.boundary.offset),
+                     offset_low = to_vec<Real>(s.boundary.offset_low);
+    const Vec3<Real> d =
+        ((s.position[i] - s.wall_point[w]) - offset) + (s.position_low[i] - offset_low);
     const Real overlap = s.radius[i] - d.dot(n);
     if (!(overlap > 0)) {
         ContactForce<Real> none;
@@ -366,7 +373,8 @@ ContactForce<Real> wall_contact(const ReferenceSystem<Real>& s, std::size_t i, s
         return none;
     }
     const Vec3<Real> spin = s.radius[i] * s.angular_velocity[i];  // R_j = 0, ω_j = 0
-    return contact_law<Real>(n, overlap, s.velocity[i], spin, s.radius[i],
+    const Vec3<Real> v_rel = s.velocity[i] - to_vec<Real>(s.boundary.velocity);  // §6.4
+    return contact_law<Real>(n, overlap, v_rel, spin, s.radius[i],
                              s.pair(s.material[i], s.wall_material[w]));
 }
 
@@ -464,7 +472,9 @@ void for_each_contact(const ReferenceSystem<Real>& s, Visit visit) {
                       std::min(ri, rj));
         }
         for (std::size_t w = 0; w < s.wall_count(); ++w) {
-            const Eigen::Vector3d p = s.wall_point[w].template cast<double>();
+            const Float3 shift = displacement(s.boundary);
+            const Eigen::Vector3d p = s.wall_point[w].template cast<double>() +
+                                      Eigen::Vector3d(shift.x, shift.y, shift.z);
             const Eigen::Vector3d n = s.wall_normal[w].template cast<double>();
             const double overlap = ri - (xi - p).dot(n);
             if (overlap > 0)

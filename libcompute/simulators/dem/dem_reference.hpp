@@ -37,6 +37,7 @@
 
 #include "libcompute/runtime/data/data_set.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
+#include "libcompute/simulators/particle/moving_boundary.hpp"
 
 namespace viper::dem {
 
@@ -71,6 +72,10 @@ struct ReferenceSystem {
     std::vector<Vec3> wall_point;
     std::vector<Vec3> wall_normal;  // unit, into the domain
     std::vector<std::uint32_t> wall_material;
+    // Every wall displaced by the moving boundary, which moves with its velocity (the same host
+    // state and spring as the simulators, moving_boundary.hpp).
+    MovingBoundary boundary;
+    BoundarySpring spring;
 
     // ---- materials and parameters ----
     std::size_t material_count = 0;

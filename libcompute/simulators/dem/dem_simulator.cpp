@@ -313,6 +313,7 @@ void DemSimulator::evaluate_forces() {
 void DemSimulator::advance_positions_and_rotations() {
     stop_fast_step();
     const float dt = this->dt();
+    advance_moving_boundary(dt);
     integrator().advance_positions(bound_->translation, bound_->spheres, dt);
     integrator().advance_rotations(bound_->rotation, bound_->spheres, dt);
 }
@@ -329,6 +330,16 @@ void DemSimulator::reset_forces_and_torques() {
     buffers.fill(bound_->rotation.torque, &zero, sizeof(zero), 0, bytes);
 }
 
+// The domain the guard counts spheres outside of: the scene's, moved with the boundary.
+std::pair<Float3, Float3> DemSimulator::domain() const {
+    const auto& parameters = data_sets().active().parameters();
+    const Float3 shift = displacement(moving_boundary());
+    const auto moved = [&](Float3 v) {
+        return Float3{v.x + shift.x, v.y + shift.y, v.z + shift.z};
+    };
+    return {moved(parameters.as<Float3>("domain_min")), moved(parameters.as<Float3>("domain_max"))};
+}
+
 float DemSimulator::dt() const {
     return data_sets().active().parameters().as<float>("dt");
 }
@@ -340,6 +351,10 @@ vp_dem_params DemSimulator::params() const {
     vp_dem_params p{};
     p.gravity = to_cl(parameters.as<Float3>("gravity"));
     p.external_force = to_cl(parameters.as<Float3>("external_force"));
+    const MovingBoundary& boundary = moving_boundary();
+    p.boundary_offset = to_cl(boundary.offset);
+    p.boundary_offset_low = to_cl(boundary.offset_low);
+    p.boundary_velocity = to_cl(boundary.velocity);
     p.dt = parameters.as<float>("dt");
     p.half_dt = 0.5f * p.dt;
     p.sphere_count = b.spheres;
@@ -433,13 +448,12 @@ void DemSimulator::check_for_failures() {
     const vp_uint no_failure = kNoFailure, zero = 0;  // enqueued fills: no wait before the kernel
     buffers.fill(check_status_, &no_failure, sizeof(vp_uint), 0, sizeof(vp_uint));
     buffers.fill(check_status_, &zero, sizeof(vp_uint), sizeof(vp_uint), 2 * sizeof(vp_uint));
-    const auto& parameters = data_sets().active().parameters();
     // Without sinks no sphere is captured; any buffer stands in for the unread argument.
     const BufferId captured = b.captured != kNoBuffer ? b.captured : check_status_;
+    const auto [domain_min, domain_max] = domain();
     kernels.set_args(check_kernel_, b.translation.position, b.translation.position_low, b.velocity,
                      b.max_overlap, captured, vp_uint(b.captured != kNoBuffer), check_status_,
-                     to_cl(parameters.as<Float3>("domain_min")),
-                     to_cl(parameters.as<Float3>("domain_max")), kMaxOverlapRatio, b.spheres);
+                     to_cl(domain_min), to_cl(domain_max), kMaxOverlapRatio, b.spheres);
     kernels.enqueue_elements(check_kernel_, b.spheres, VP_PARTICLE_LOCAL_SIZE);
     vp_uint status[3];
     buffers.read(check_status_, 0, status, sizeof(status));
@@ -502,12 +516,13 @@ void DemSimulator::fast_step() {
     if (!fast_)
         fast_ = std::make_unique<DemFastStep>(context(), options_.fast_step_width);
     const auto binding = fast_binding();
+    // The step's forces are those of step n+1 (dem_fast_step.hpp): the boundary of n+1.
+    advance_moving_boundary(dt());
     const auto p = params();
     if (!fast_->entered())
         fast_->enter(binding, p);
-    const auto& parameters = set.parameters();
-    const DemFastLimits limits{parameters.as<Float3>("domain_min"),
-                               parameters.as<Float3>("domain_max"), kMaxOverlapRatio};
+    const auto [domain_min, domain_max] = domain();
+    const DemFastLimits limits{domain_min, domain_max, kMaxOverlapRatio};
     const auto status = fast_->step(binding, p, limits, search());
     if (status.rebuilt_lists)
         count_neighbour_build();

@@ -38,6 +38,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "libcompute/simulators/dem/dem_data.hpp"
@@ -104,6 +105,7 @@ class DemSimulator final : public ParticleSimulator {
     void labsphere_forces();  // the three LabSphere steps, for the force evaluation before a step
     labsphere::SphereBuffers labsphere_buffers() const;
     vp_dem_params params() const;
+    std::pair<Float3, Float3> domain() const;  // domain_min, domain_max with the boundary moved
     float dt() const;  // the active data set's step, without building all of params()
     [[noreturn]] void report_failure(std::uint32_t sphere, std::uint32_t failure);
     DemFastBinding fast_binding() const;

@@ -20,6 +20,7 @@
 #include "libcompute/simulators/dem/dem_data.hpp"
 #include "libcompute/simulators/labsphere/labsphere_data.hpp"
 #include "libcompute/simulators/output/atomic_file.hpp"
+#include "libcompute/simulators/particle/moving_boundary.hpp"
 #include "libcompute/simulators/sph/sph_data.hpp"
 
 namespace viper::output {
@@ -433,6 +434,9 @@ DataSet restore_data_set(const DataSetRecord& record) {
         parameters.push_back(&parameter);
     }
     share_mutexes(record.parameters, parameters);
+    // Particle data sets (they have a domain) written before the boundary moved: at rest.
+    if (data_set.parameters().has("domain_min"))
+        add_moving_boundary_parameters(data_set.parameters());
     restore_group(data_set.materials(), record.materials);
     for (const GroupRecord& g : record.groups) {
         restore_group(data_set.add_group(g.name, g.type), g);

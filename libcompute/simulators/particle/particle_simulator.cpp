@@ -25,6 +25,7 @@ void ParticleSimulator::start(const ParticleOptions& options) {
     control_sequence().program(options.program.empty()
                                    ? programs().front().steps
                                    : program_steps(programs(), options.program, label_));
+    read_moving_boundary();
     bind();
     if (options.prime_forces)
         evaluate_forces();
@@ -35,6 +36,13 @@ void ParticleSimulator::copy_to_host() {
     leave_fast_program();
     context_.finish();
     pull_all(data_sets().active(), context_.buffers(), BufferRole::Simulation);
+    write_moving_boundary(data_sets().active().parameters(), boundary_);
+}
+
+void ParticleSimulator::read_moving_boundary() {
+    const Parameters& parameters = data_sets().active().parameters();
+    boundary_ = viper::read_moving_boundary(parameters);
+    spring_ = read_boundary_spring(parameters);
 }
 
 void ParticleSimulator::update_neighbour_lists(const ParticleBuffers& particles,
@@ -60,6 +68,7 @@ void ParticleSimulator::after_commands() {
     discard_fast_program();  // before_commands wrote its state back; the commands may change it
     rebuild_.invalidate();   // commands may have moved particles: rebuild the lists once
     prepare_upload();
+    read_moving_boundary();  // commands may have set the target, the spring or the state
     if (rebind_) {
         bind();  // allocates what grew, uploads everything that is dirty
         rebind_ = false;

@@ -8,7 +8,10 @@
 //     again (new objects need F before their next half kick);
 //   - the neighbour search: the broad phase, its rebuild schedule, the count of list builds;
 //   - the velocity-Verlet integrator, the compute context, the clock and the named programs
-//     (Simulator).
+//     (Simulator);
+//   - the moving boundary (moving_boundary.hpp): its state between steps, read from the
+//     parameters before the first step and after every batch of commands, written back to them
+//     with the device state.
 // What each simulator supplies: its steps and programs, and the five functions under "what a
 // particle simulator supplies" below.
 //
@@ -40,6 +43,7 @@
 #include "integrators/velocity_verlet.hpp"
 #include "libcompute/runtime/opencl/context.hpp"
 #include "libcompute/runtime/simulator/simulator.hpp"
+#include "libcompute/simulators/particle/moving_boundary.hpp"
 
 namespace viper {
 
@@ -113,6 +117,10 @@ class ParticleSimulator : public Simulator {
     Broadphase& search() { return *broadphase_; }
     RebuildSchedule& rebuild() { return rebuild_; }
     VelocityVerlet& integrator() { return integrator_; }
+    // The walls' displacement and velocity now; the drift of every program advances it by one
+    // step (the contacts of step n+1 see the boundary of step n+1).
+    const MovingBoundary& moving_boundary() const { return boundary_; }
+    void advance_moving_boundary(float dt) { advance(boundary_, spring_, dt); }
 
   private:
     void finish_device_work() final;
@@ -121,6 +129,7 @@ class ParticleSimulator : public Simulator {
     void on_objects_changed(ObjectGroup& group) final;
     void on_data_set_switched() final;
     void on_reset() final;
+    void read_moving_boundary();
 
     ComputeContext& context_;
     std::string label_;
@@ -130,6 +139,8 @@ class ParticleSimulator : public Simulator {
     std::uint64_t neighbour_builds_ = 0;
     bool rebind_ = false;   // groups resized, data set switched or reset
     bool reprime_ = false;  // forces must be evaluated again
+    MovingBoundary boundary_;
+    BoundarySpring spring_;
 };
 
 }  // namespace viper

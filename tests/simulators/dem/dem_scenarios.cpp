@@ -557,6 +557,15 @@ FloatErrorBounds float_error_bounds(const DataSet& data_set, int steps, int max_
     return b;
 }
 
+DataSet moving_walls_scene(const SceneOptions& o) {
+    DataSet data_set = wall_contact_scene(o);
+    auto& parameters = data_set.parameters();
+    parameters.set("boundary_velocity", Float3{0.05f, 0.02f, -0.03f});
+    parameters.set("boundary_target", Float3{3e-4f, -1e-4f, 1e-4f});
+    parameters.set("boundary_response_time", 5e-4f);
+    return data_set;
+}
+
 const std::vector<NamedScene>& verification_scenes() {
     static const std::vector<NamedScene> scenes = {
         {"RandomAtOrigin", random_scene, 1000, {0, 0, 0}},
@@ -565,6 +574,7 @@ const std::vector<NamedScene>& verification_scenes() {
         {"DenseAt1000", dense_lattice_scene, 1000, {1000, 0, -1000}},
         {"PolydisperseAt1000", polydisperse_scene, 500, {-1000, 1000, 0}},
         {"WallsAt1000", wall_contact_scene, 500, {1000, 1000, 0}},
+        {"MovingWallsAt1000", moving_walls_scene, 500, {1000, 1000, 0}},
     };
     return scenes;
 }

@@ -150,6 +150,10 @@ DataSet dense_lattice_scene(const SceneOptions& options = {});
 // touching an earlier sphere: sphere–wall contacts of every orientation, plus pair contacts.
 // The box top is 7R above the spheres.
 DataSet wall_contact_scene(const SceneOptions& options = {});
+// wall_contact_scene with the boundary in motion (moving_boundary.hpp): walls moving at
+// (0.05, 0.02, -0.03) m/s, pulled by a spring of tau = 5e-4 s toward a target 3e-4 m away, so
+// their velocity changes over the first hundred steps; the contacts see it in v_rel.
+DataSet moving_walls_scene(const SceneOptions& options = {});
 
 // ---- the verification scenes of the float-vs-double and kernel-vs-reference tests ----
 // Random, dense-lattice, polydisperse and wall-contact scenes, near the origin and far from it;

@@ -295,9 +295,10 @@ TEST(CheckpointErrors, TruncationNamesWhatIsMissing) {
     DataSets sets;
     sets.add(test::make_spheres());
     const auto bytes = serialize_checkpoint(sets, {});
-    // Cut inside the velocity bytes: find them after the attribute's name.
+    // Cut inside the spheres' velocity bytes: find them after the attribute's name (which
+    // follows position_low; the parameter boundary_velocity comes earlier).
     const std::string text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    const auto name = text.find("velocity");
+    const auto name = text.find("velocity", text.find("position_low"));
     ASSERT_NE(name, std::string::npos);
     // name, u8 type, u8 flags, 16 default, u32 leader, u64 count, u64 byte count, then bytes.
     const std::size_t data = name + 8 + 1 + 1 + 16 + 4 + 8 + 8;
