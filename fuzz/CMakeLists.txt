@@ -28,6 +28,7 @@ add_library(viper_fuzz_readers STATIC
   ${sim}/dem/dem_scene.cpp ${sim}/dem/dem_data.cpp ${sim}/dem/dem_analytic.cpp
   ${sim}/dem/from_file_generator.cpp
   ${sim}/sph/sph_scene.cpp ${sim}/sph/sph_scenes.cpp ${sim}/sph/sph_data.cpp
+  ${sim}/particle/moving_boundary.cpp
   ${sim}/labsphere/labsphere_scene.cpp ${sim}/labsphere/labsphere_data.cpp
   ${sim}/output/checkpoint.cpp ${sim}/output/atomic_file.cpp
   ${sim}/output/frame_writer.cpp ${sim}/output/vtk.cpp ${sim}/output/text_formats.cpp)

@@ -65,4 +65,6 @@ __kernel void shared_layout(__global uint* out) {
     out[17] = VP_OFFSET_OF(sph, dt);
     out[18] = VP_OFFSET_OF(sph, viscosity);
     out[19] = VP_OFFSET_OF(sph, equation_of_state);
+    out[20] = VP_OFFSET_OF(sph, external_force);
+    out[21] = VP_OFFSET_OF(sph, boundary_velocity);
 }

@@ -110,9 +110,13 @@ typedef struct vp_dem_params {
 
 /* Per-step constants of the SPH kernels (all particles of a fluid share m and h). */
 typedef struct vp_sph_params {
-    vp_float4 gravity;    /* xyz */
-    vp_float4 domain_min; /* xyz: lower corner of the tank (penalty walls on its six faces) */
-    vp_float4 domain_max; /* xyz: upper corner */
+    vp_float4 gravity; /* xyz */
+    /* xyz: lower and upper corner of the tank (penalty walls on its six faces), displaced by
+     * the moving boundary (libcompute/simulators/particle/moving_boundary.hpp) */
+    vp_float4 domain_min;
+    vp_float4 domain_max;
+    vp_float4 external_force;    /* xyz, newtons, added to every particle (thesis 6.4, "push") */
+    vp_float4 boundary_velocity; /* xyz: the walls' velocity; their dashpots damp v - this */
     vp_float dt;
     vp_float half_dt;
     vp_float mass;                   /* particle mass m */

@@ -4,7 +4,7 @@
  * j with |x_i − x_j| < h + skin; the smoothing kernels vanish beyond h), so a run repeats bit for
  * bit on one device. One work-item per particle; launch with VP_PARTICLE_LOCAL_SIZE.
  *   sph_density   ρ_i = Σ_j m W_poly6 (own term first), p_i = EOS(ρ_i)
- *   sph_forces    F_i = pressure + viscosity (+ surface tension) + m g + walls
+ *   sph_forces    F_i = pressure + viscosity (+ surface tension) + m g + walls + external force
  *   sph_check     NaN/Inf, particles outside the tank, peak speed and acceleration
  * Host driver: libcompute/simulators/sph/sph_simulator.hpp;
  * CPU reference: libcompute/simulators/sph/sph_reference.hpp.
@@ -22,7 +22,8 @@ inline float sph_pressure(float density, __global const vp_sph_params* p) {
     return p->clamp_negative_pressure ? fmax(pressure, 0.0f) : pressure;
 }
 
-/* Distance to the nearer tank face on each axis (≥ 0 inside the tank). */
+/* Distance to the nearer tank face on each axis (≥ 0 inside the tank). The tank of the
+ * parameters is the one the moving boundary displaced (docs/sph.md, "Moving boundary"). */
 inline float3 wall_distances(float3 x, __global const vp_sph_params* p) {
     return fmax(fmin(x - p->domain_min.xyz, p->domain_max.xyz - x), (float3)(0.0f));
 }
@@ -66,7 +67,8 @@ __kernel void sph_density(__global const float4* position, __global const float4
 }
 
 /* Wall force per unit mass along one axis: both faces of the tank (docs/sph.md). The dashpot
- * damps only the approach, so fluid leaves a wall freely. */
+ * damps only the approach, so fluid leaves a wall freely; v is the velocity relative to the
+ * walls (v − boundary_velocity: a moving wall drags nothing that moves with it). */
 inline float sph_wall_acceleration(float x, float v, float lower, float upper,
                                    __global const vp_sph_params* p) {
     const float below = fmax(p->wall_distance - (x - lower), 0.0f);
@@ -137,19 +139,23 @@ __kernel void sph_forces(__global const float4* position, __global const float4*
     const float4 g = params->gravity;
     const float4 lower = params->domain_min;
     const float4 upper = params->domain_max;
+    /* Exact for walls at rest (v − 0 = v): the same bits as before the boundary could move. */
+    const float3 v_wall = v_i - params->boundary_velocity.xyz;
     f.x += m * g.x;
-    f.x += m * sph_wall_acceleration(x.x, v_i.x, lower.x, upper.x, params);
+    f.x += m * sph_wall_acceleration(x.x, v_wall.x, lower.x, upper.x, params);
     f.y += m * g.y;
-    f.y += m * sph_wall_acceleration(x.y, v_i.y, lower.y, upper.y, params);
+    f.y += m * sph_wall_acceleration(x.y, v_wall.y, lower.y, upper.y, params);
     f.z += m * g.z;
-    f.z += m * sph_wall_acceleration(x.z, v_i.z, lower.z, upper.z, params);
+    f.z += m * sph_wall_acceleration(x.z, v_wall.z, lower.z, upper.z, params);
+    /* The push of thesis §6.4, a force (not an acceleration); + 0 leaves f as it was. */
+    f += params->external_force.xyz;
     force[i] = (float4)(f, 0.0f);
 }
 
 /* The guards (docs/sph.md), the DEM's convention (dem_check): status[0]: lowest particle with a
  * non-finite position, velocity or force (atomic_min; 0xffffffff: none), touched only by
  * failing particles, so the every-step launch with measure = 0 costs one pass and a 16-byte
- * read. With measure: status[1]: particles outside the tank; status[2], status[3]: bits of
+ * read. With measure: status[1]: particles outside the (displaced) tank; status[2], status[3]: bits of
  * the largest |v| and |F|/m (non-negative floats order like their bit patterns, so atomic_max
  * on uint works). */
 __kernel void sph_check(__global const float4* position, __global const float4* velocity,

@@ -22,7 +22,7 @@
  *   sph_fast_density: ρ_i = Σ_j m W_poly6 (self and the walls' mirror images included),
  *                     p_i = EOS(ρ_i)                                          (docs/sph.md 1, 2)
  *   sph_fast_forces:  F_i at x(n+1) with v(n+1/2) (pressure, viscosity, surface tension,
- *                     gravity, walls: docs/sph.md 3), then v(n+1) = v(n+1/2) + dt/2 F/m, the
+ *                     gravity, walls, external force: docs/sph.md 3), then v(n+1) = v(n+1/2) + dt/2 F/m, the
  *                     next step's v(n+3/2) = v(n+1) + dt/2 F/m and x(n+2) = x(n+1) + dt v(n+3/2)
  *                     (TwoSum, compensated), written to the other buffer of a ping-pong pair
  *                     (neighbours still read x(n+1), v(n+1/2)).
@@ -505,7 +505,10 @@ static inline void forces(__global const float* state, __global float* next_stat
         fy += on ? s * ny : (vfloat)(0.0f);
         fz += on ? s * nz : (vfloat)(0.0f);
     }
-    /* gravity, then the penalty walls of the six faces (docs/sph.md 3, as the reference) */
+    /* gravity, then the penalty walls of the six faces (docs/sph.md 3, as the reference): the
+     * tank displaced by the moving boundary, the dashpot on the velocity relative to it (v − 0
+     * = v: walls at rest give the bits they gave before they could move); then the external
+     * force (+ 0 leaves f as it was) */
     const vfloat lx = lxi, ly = lyi, lz = lzi;
 #define WALLS(f, h, l, v, c)                                                                      \
     {                                                                                             \
@@ -513,10 +516,12 @@ static inline void forces(__global const float* state, __global float* next_stat
         const vfloat zero = (vfloat)(0.0f);                                                       \
         const vfloat below = VFMAX(params->wall_distance - (x - params->domain_min.c), zero);     \
         const vfloat above = VFMAX(params->wall_distance - (params->domain_max.c - x), zero);     \
+        const vfloat relative = (v)-params->boundary_velocity.c;                                  \
         const vfloat approaching = /* the dashpot damps only the approach */                      \
-            below > 0.0f ? VFMIN((v), zero) : (above > 0.0f ? VFMAX((v), zero) : zero);           \
+            below > 0.0f ? VFMIN(relative, zero) : (above > 0.0f ? VFMAX(relative, zero) : zero); \
         f += m * params->gravity.c;                                                               \
         f += m * (params->wall_stiffness * (below - above) - params->wall_damping * approaching); \
+        f += params->external_force.c;                                                            \
     }
     WALLS(fx, xi, lx, vxi, x)
     WALLS(fy, yi, ly, vyi, y)

@@ -33,13 +33,15 @@ static_assert(sizeof(vp_dem_params) == 64 && alignof(vp_dem_params) == 16);
 static_assert(offsetof(vp_dem_params, external_force) == 16);
 static_assert(offsetof(vp_dem_params, dt) == 32);
 static_assert(offsetof(vp_dem_params, material_count) == 48);
-static_assert(sizeof(vp_sph_params) == 128 && alignof(vp_sph_params) == 16);
-static_assert(offsetof(vp_sph_params, dt) == 48);
-static_assert(offsetof(vp_sph_params, viscosity) == 80);
-static_assert(offsetof(vp_sph_params, equation_of_state) == 104);
+static_assert(sizeof(vp_sph_params) == 160 && alignof(vp_sph_params) == 16);
+static_assert(offsetof(vp_sph_params, external_force) == 48);
+static_assert(offsetof(vp_sph_params, boundary_velocity) == 64);
+static_assert(offsetof(vp_sph_params, dt) == 80);
+static_assert(offsetof(vp_sph_params, viscosity) == 112);
+static_assert(offsetof(vp_sph_params, equation_of_state) == 136);
 
 // What the shared_layout kernel (kernels/common/self_check.cl) must report, in its order.
-inline constexpr std::array<std::uint32_t, 20> kSharedLayout = {
+inline constexpr std::array<std::uint32_t, 22> kSharedLayout = {
     VP_SHARED_LAYOUT_VERSION,
     sizeof(vp_self_check_params),
     offsetof(vp_self_check_params, offset),
@@ -60,6 +62,8 @@ inline constexpr std::array<std::uint32_t, 20> kSharedLayout = {
     offsetof(vp_sph_params, dt),
     offsetof(vp_sph_params, viscosity),
     offsetof(vp_sph_params, equation_of_state),
+    offsetof(vp_sph_params, external_force),
+    offsetof(vp_sph_params, boundary_velocity),
 };
 
 }  // namespace viper

@@ -35,6 +35,7 @@ void ParticleSimulator::copy_to_host() {
     leave_fast_program();
     context_.finish();
     pull_all(data_sets().active(), context_.buffers(), BufferRole::Simulation);
+    copy_host_state();
 }
 
 void ParticleSimulator::update_neighbour_lists(const ParticleBuffers& particles,

@@ -102,6 +102,9 @@ class ParticleSimulator : public Simulator {
     virtual void discard_fast_program() = 0;
     // Before an upload: derive host data from changed parameters (the default does nothing).
     virtual void prepare_upload() {}
+    // At the end of copy_to_host: what the simulator keeps on the host between steps (SPH's
+    // moving boundary) goes to the data set's parameters (the default has nothing).
+    virtual void copy_host_state() {}
     // Bind again and evaluate the forces again at the next upload.
     void request_rebind() { rebind_ = reprime_ = true; }
 

@@ -33,6 +33,13 @@ void require_non_negative(double value, const char* field) {
                     std::to_string(value) + ")");
 }
 
+void require_finite(const Double3& v, const char* field) {
+    if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
+        throw Error(std::string("SPH parameter '") + field + "' must be finite (got [" +
+                    std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " +
+                    std::to_string(v[2]) + "])");
+}
+
 void validate(const FluidParameters& f) {
     require_positive(f.dt, "dt");
     require_positive(f.particle_mass, "particle_mass");
@@ -48,6 +55,8 @@ void validate(const FluidParameters& f) {
     require_non_negative(f.wall_stiffness, "wall_stiffness");
     require_non_negative(f.wall_damping, "wall_damping");
     require_positive(f.pressure_gradient_scale, "pressure_gradient_scale");
+    require_finite(f.gravity, "gravity");
+    require_finite(f.external_force, "external_force");
     // The walls mirror the fluid across the nearer face (docs/sph.md, "Walls"): a tank narrower
     // than 2h would let one particle's neighbours see different faces.
     for (int axis = 0; axis < 3; ++axis)
@@ -160,6 +169,7 @@ DataSet& make_sph_data_set(DataSet& data_set, const FluidParameters& f) {
     auto& p = data_set.parameters();
     p.add("dt", static_cast<float>(f.dt), kSim);
     p.add("gravity", to_float3(f.gravity), kSim);
+    p.add("external_force", to_float3(f.external_force), kSim);
     p.add("domain_min", to_float3(f.domain_min), kSim);
     p.add("domain_max", to_float3(f.domain_max), kSim);
     p.add("particle_mass", static_cast<float>(f.particle_mass), kSim);
@@ -177,6 +187,7 @@ DataSet& make_sph_data_set(DataSet& data_set, const FluidParameters& f) {
     p.add("wall_stiffness", static_cast<float>(f.wall_stiffness), kSim);
     p.add("wall_damping", static_cast<float>(f.wall_damping), kSim);
     p.add("pressure_gradient_scale", static_cast<float>(f.pressure_gradient_scale), kSim);
+    add_moving_boundary_parameters(p);
     add_fluid_group(data_set);
     return data_set;
 }
@@ -208,6 +219,8 @@ FluidParameters fluid_parameters(const DataSet& data_set) {
     FluidParameters f;
     f.dt = p.as<float>("dt");
     f.gravity = to_double3(p.as<Float3>("gravity"));
+    if (p.has("external_force"))
+        f.external_force = to_double3(p.as<Float3>("external_force"));
     f.domain_min = to_double3(p.as<Float3>("domain_min"));
     f.domain_max = to_double3(p.as<Float3>("domain_max"));
     f.particle_mass = p.as<float>("particle_mass");
@@ -232,15 +245,33 @@ FluidParameters fluid_parameters(const DataSet& data_set) {
     return f;
 }
 
-vp_sph_params device_parameters(const FluidParameters& f, std::uint32_t count) {
+Tank displaced_tank(const FluidParameters& f, const MovingBoundary& boundary) {
+    const double offset[3] = {double(boundary.offset.x) + double(boundary.offset_low.x),
+                              double(boundary.offset.y) + double(boundary.offset_low.y),
+                              double(boundary.offset.z) + double(boundary.offset_low.z)};
+    Tank tank;
+    for (int c = 0; c < 3; ++c) {
+        tank.min[c] = f.domain_min[c] + offset[c];
+        tank.max[c] = f.domain_max[c] + offset[c];
+    }
+    return tank;
+}
+
+vp_sph_params device_parameters(const FluidParameters& f, std::uint32_t count,
+                                const MovingBoundary& boundary) {
     vp_sph_params d{};
     const auto f4 = [](const Double3& v) {
         return vp_float4{
             {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 0.f}};
     };
+    // At rest (offset 0) the corners are the parameters' floats exactly: the same bits as a tank
+    // that cannot move.
+    const Tank tank = displaced_tank(f, boundary);
     d.gravity = f4(f.gravity);
-    d.domain_min = f4(f.domain_min);
-    d.domain_max = f4(f.domain_max);
+    d.domain_min = f4(tank.min);
+    d.domain_max = f4(tank.max);
+    d.external_force = f4(f.external_force);
+    d.boundary_velocity = f4(to_double3(boundary.velocity));
     d.dt = static_cast<float>(f.dt);
     d.half_dt = 0.5f * d.dt;
     d.mass = static_cast<float>(f.particle_mass);
@@ -317,6 +348,9 @@ void validate_sph_data_set(const DataSet& set, std::string_view fluid_name) {
     } catch (const Error& error) {
         throw Error(where + "parameters: " + error.what());
     }
+    if (const auto problem = moving_boundary_problem(set.parameters()); !problem.parameter.empty())
+        throw Error(where + "parameters: SPH parameter '" + problem.parameter + "' " +
+                    problem.problem);
     const auto& fluid = set.group(fluid_name);
     const auto fail = [&](const char* attribute, std::size_t i, const std::string& problem) {
         throw Error(where + "group '" + fluid.name() + "', attribute '" + attribute +

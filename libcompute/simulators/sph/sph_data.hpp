@@ -16,6 +16,7 @@
 #include "kernels/common/viper_shared.h"
 #include "libcompute/runtime/data/data_set.hpp"
 #include "libcompute/simulators/dem/dem_data.hpp"
+#include "libcompute/simulators/particle/moving_boundary.hpp"
 
 namespace viper::sph {
 
@@ -35,6 +36,9 @@ std::string_view to_string(EquationOfState eos);
 struct FluidParameters {
     double dt = 1e-4;
     Double3 gravity{0, -9.81, 0};
+    // Newtons added to every particle's force (thesis §6.4 "push": like gravity, but a force,
+    // so the acceleration is external_force / m).
+    Double3 external_force{0, 0, 0};
     Double3 domain_min{0, 0, 0};  // the tank: penalty walls on its six faces
     Double3 domain_max{1, 1, 1};
     double particle_mass = 0.125;     // m
@@ -94,16 +98,27 @@ struct TimeStepLimits {
 TimeStepLimits time_step_limits(const FluidParameters& fluid, double max_speed,
                                 double max_acceleration);
 
-// Adds the SPH parameters and an empty particle group named kFluid to `data_set`. Errors name
-// the invalid field. Returns the data set for chaining.
+// Adds the SPH parameters (the moving boundary's at rest among them) and an empty particle
+// group named kFluid to `data_set`. Errors name the invalid field. Returns the data set for
+// chaining.
 DataSet& make_sph_data_set(DataSet& data_set, const FluidParameters& fluid);
 ObjectGroup& add_fluid_group(DataSet& data_set, std::string name = kFluid);
+// The fluid's parameters (a data set without external_force, made before it existed, has 0).
 FluidParameters fluid_parameters(const DataSet& data_set);
-// The device view of the parameters for `count` particles.
-vp_sph_params device_parameters(const FluidParameters& fluid, std::uint32_t count);
+// The device view of the parameters for `count` particles, the tank displaced by `boundary` and
+// its walls moving with the boundary's velocity.
+vp_sph_params device_parameters(const FluidParameters& fluid, std::uint32_t count,
+                                const MovingBoundary& boundary = {});
+// The tank's corners displaced by the boundary: domain + (offset + offset_low), summed in double
+// (the device and the CPU reference round this sum once).
+struct Tank {
+    Double3 min, max;
+};
+Tank displaced_tank(const FluidParameters& fluid, const MovingBoundary& boundary);
 
 // The rules of an SPH data set that was not built through make_sph_data_set and add_particle (a
-// checkpoint): the parameters as make_sph_data_set checks them, finite particle positions
+// checkpoint): the parameters as make_sph_data_set checks them (and the moving boundary's,
+// moving_boundary_problem), finite particle positions
 // (hi + lo), velocities, forces, densities and pressures, mass and radius > 0. Error naming the
 // data set, group, attribute, element and reason (dem::validate_dem_data_set's form).
 void validate_sph_data_set(const DataSet& data_set, std::string_view fluid = kFluid);

@@ -29,13 +29,15 @@ struct KernelConstants {
     }
 };
 
-// Distance to the nearer tank face on each axis (kernels/sph/sph.cl, wall_distances).
+// Distance to the nearer face of the (displaced) tank on each axis (kernels/sph/sph.cl,
+// wall_distances). The corners are rounded to float first, as the device receives them.
 template <class Real>
-std::array<Real, 3> wall_distances(const Double3& centre, const FluidParameters& f) {
+std::array<Real, 3> wall_distances(const Double3& centre, const Tank& tank) {
     std::array<Real, 3> d;
     for (int c = 0; c < 3; ++c) {
         const Real x = Real(centre[c]);
-        d[c] = std::max(std::min(x - Real(f.domain_min[c]), Real(f.domain_max[c]) - x), Real(0));
+        d[c] =
+            std::max(std::min(x - Real(float(tank.min[c])), Real(float(tank.max[c])) - x), Real(0));
     }
     return d;
 }
@@ -45,7 +47,10 @@ std::array<Real, 3> wall_distances(const Double3& centre, const FluidParameters&
 template <class Real>
 SphReference<Real>::SphReference(const FluidParameters& fluid, std::vector<Double3> centres,
                                  std::vector<Vec> velocities)
-    : fluid_(fluid), centres_(std::move(centres)), velocities_(std::move(velocities)) {
+    : fluid_(fluid),
+      tank_(displaced_tank(fluid, boundary_)),
+      centres_(std::move(centres)),
+      velocities_(std::move(velocities)) {
     if (velocities_.size() != centres_.size())
         throw Error("SphReference: " + std::to_string(centres_.size()) + " centres but " +
                     std::to_string(velocities_.size()) + " velocities");
@@ -67,6 +72,8 @@ SphReference<Real> SphReference<Real>::from(const DataSet& data_set, std::string
         velocities[i] = {Real(v.x), Real(v.y), Real(v.z)};
     }
     SphReference reference(fluid_parameters(data_set), std::move(centres), std::move(velocities));
+    reference.set_boundary(read_moving_boundary(data_set.parameters()),
+                           read_boundary_spring(data_set.parameters()));
     for (std::size_t i = 0; i < fluid.size(); ++i) {
         const auto f = fluid.attribute("force").at<Float3>(i);
         reference.forces_[i] = {Real(f.x), Real(f.y), Real(f.z)};
@@ -74,6 +81,14 @@ SphReference<Real> SphReference<Real>::from(const DataSet& data_set, std::string
         reference.pressures_[i] = Real(fluid.attribute("pressure").at<float>(i));
     }
     return reference;
+}
+
+template <class Real>
+void SphReference<Real>::set_boundary(const MovingBoundary& boundary,
+                                      const BoundarySpring& spring) {
+    boundary_ = boundary;
+    spring_ = spring;
+    tank_ = displaced_tank(fluid_, boundary_);
 }
 
 template <class Real>
@@ -106,7 +121,7 @@ void SphReference<Real>::compute_densities() {
             const Real w = std::max(k.h2 - r2, Real(0));
             return k.poly6 * w * w * w;
         };
-        const auto wall = wall_distances<Real>(centres_[i], fluid_);
+        const auto wall = wall_distances<Real>(centres_[i], tank_);
         Real density = m * (k.poly6 * (k.h2 * k.h2 * k.h2));
         for (int c = 0; c < 3; ++c)
             density += m * poly6(Real(4) * wall[c] * wall[c]);
@@ -116,7 +131,7 @@ void SphReference<Real>::compute_densities() {
                 const Real d = Real(centres_[i][c] - centres_[j][c]);
                 r2 += d * d;
             }
-            const auto wall_j = wall_distances<Real>(centres_[j], fluid_);
+            const auto wall_j = wall_distances<Real>(centres_[j], tank_);
             density += m * poly6(r2);
             for (int c = 0; c < 3; ++c)
                 density += m * poly6(r2 + Real(4) * wall[c] * wall_j[c]);
@@ -176,20 +191,25 @@ void SphReference<Real>::compute_forces() {
                     force[c] += scale * normal[c];
             }
         }
-        // Gravity, then the six penalty walls.
+        // Gravity, then the six penalty walls of the displaced tank, then the external force
+        // (thesis §6.4 "push").
+        const float boundary_velocity[3] = {boundary_.velocity.x, boundary_.velocity.y,
+                                            boundary_.velocity.z};
         for (int c = 0; c < 3; ++c) {
             force[c] += m * Real(fluid_.gravity[c]);
             const Real x = Real(centres_[i][c]);
             const Real below =
-                std::max(Real(fluid_.wall_distance) - (x - Real(fluid_.domain_min[c])), Real(0));
+                std::max(Real(fluid_.wall_distance) - (x - Real(float(tank_.min[c]))), Real(0));
             const Real above =
-                std::max(Real(fluid_.wall_distance) - (Real(fluid_.domain_max[c]) - x), Real(0));
-            // The dashpot damps only the approach (kernels/sph/sph.cl).
-            const Real approaching = below > Real(0)   ? std::min(v_i[c], Real(0))
-                                     : above > Real(0) ? std::max(v_i[c], Real(0))
+                std::max(Real(fluid_.wall_distance) - (Real(float(tank_.max[c])) - x), Real(0));
+            // The dashpot damps only the approach to the walls, in their frame (sph.cl).
+            const Real relative = v_i[c] - Real(boundary_velocity[c]);
+            const Real approaching = below > Real(0)   ? std::min(relative, Real(0))
+                                     : above > Real(0) ? std::max(relative, Real(0))
                                                        : Real(0);
             force[c] += m * (Real(fluid_.wall_stiffness) * (below - above) -
                              Real(fluid_.wall_damping) * approaching);
+            force[c] += Real(float(fluid_.external_force[c]));
         }
         forces_[i] = force;
     }
@@ -211,6 +231,9 @@ void SphReference<Real>::step() {
             velocities_[i][c] = velocities_[i][c] + kick * forces_[i][c];
             centres_[i][c] += double(dt * velocities_[i][c]);
         }
+    // The walls move in the drift too, by the host arithmetic the simulator uses.
+    advance(boundary_, spring_, static_cast<float>(fluid_.dt));
+    tank_ = displaced_tank(fluid_, boundary_);
     evaluate_forces();
     for (std::size_t i = 0; i < centres_.size(); ++i)
         for (int c = 0; c < 3; ++c)

@@ -29,13 +29,20 @@ class SphReference {
 
     SphReference(const FluidParameters& fluid, std::vector<Double3> centres,
                  std::vector<Vec> velocities);
-    // The particles of `group` and the parameters of `data_set` (forces, density and pressure
-    // are taken as they are: call evaluate_forces() for a fresh start).
+    // The particles of `group` and the parameters of `data_set`, the moving boundary's included
+    // (forces, density and pressure are taken as they are: call evaluate_forces() for a fresh
+    // start).
     static SphReference from(const DataSet& data_set, std::string_view group = kFluid);
+
+    // The walls' displacement and velocity and the spring that pulls them (moving_boundary.hpp);
+    // the constructor's boundary is at rest with the default spring.
+    void set_boundary(const MovingBoundary& boundary, const BoundarySpring& spring);
+    const MovingBoundary& boundary() const { return boundary_; }
 
     // Density and pressure at the current positions, then forces with the current velocities.
     void evaluate_forces();
-    // One velocity-Verlet step: v += dt/2 F/m; x += dt v; evaluate_forces(); v += dt/2 F/m.
+    // One velocity-Verlet step: v += dt/2 F/m; x += dt v and the boundary advanced by dt (the
+    // drift); evaluate_forces(); v += dt/2 F/m.
     void step();
 
     std::size_t size() const { return centres_.size(); }
@@ -59,6 +66,9 @@ class SphReference {
     void compute_forces();
 
     FluidParameters fluid_;
+    MovingBoundary boundary_;
+    BoundarySpring spring_;
+    Tank tank_;  // the tank displaced by boundary_
     std::vector<Double3> centres_;
     std::vector<Vec> velocities_;
     std::vector<Vec> forces_;

@@ -51,7 +51,7 @@ const std::vector<std::string> kFloatParameters = {"dt",
 
 void override_parameters(const JsonNode& node, DataSet& set) {
     std::vector<std::string> valid = kFloatParameters;
-    valid.insert(valid.end(), {"gravity", "clamp_negative_pressure"});
+    valid.insert(valid.end(), {"gravity", "external_force", "clamp_negative_pressure"});
     node.check_keys(valid, "sph.parameters");
     auto& parameters = set.parameters();
     for (const auto& name : kFloatParameters) {
@@ -62,10 +62,11 @@ void override_parameters(const JsonNode& node, DataSet& set) {
             parameters.set(name, Value{value});
         }
     }
-    if (const auto gravity = node.find("gravity")) {
-        const auto g = gravity->vec3();
-        parameters.set("gravity", Value{Float3{float(g[0]), float(g[1]), float(g[2])}});
-    }
+    for (const char* name : {"gravity", "external_force"})
+        if (const auto vector = node.find(name)) {
+            const auto v = vector->vec3();
+            parameters.set(name, Value{Float3{float(v[0]), float(v[1]), float(v[2])}});
+        }
     if (const auto clamp = node.find("clamp_negative_pressure"))
         parameters.set("clamp_negative_pressure", Value{std::uint32_t{clamp->boolean() ? 1u : 0u}});
     // Recheck the whole set (a parameter may now contradict another, e.g. h vs the tank).

@@ -131,19 +131,42 @@ void SphSimulator::bind() {
                 "; SPH particles need radius = smoothing_length/2 = " + std::to_string(0.5f * h));
     b->settings.max_radius = 0.5f * h;
     b->settings.skin = rebuild().policy().offset_fraction * b->settings.max_radius;
-    const auto& lo = fluid_parameters_now.domain_min;
-    const auto& hi = fluid_parameters_now.domain_max;
-    b->settings.bounds_min = Float3{float(lo[0]), float(lo[1]), float(lo[2])};
-    b->settings.bounds_max = Float3{float(hi[0]), float(hi[1]), float(hi[2])};
     bound_ = std::move(b);
     rebuild().invalidate();
-    upload_parameters();
+    upload_parameters();  // the bounds of the broad phase too
 }
 
 void SphSimulator::upload_parameters() {
+    const auto& set = data_sets().active();
+    fluid_ = fluid_parameters(set);
+    boundary_ = read_moving_boundary(set.parameters());
+    spring_ = read_boundary_spring(set.parameters());
+    place_tank();
+}
+
+void SphSimulator::place_tank() {
     auto& b = *bound_;
-    b.parameters = device_parameters(fluid_parameters(data_sets().active()), b.particles);
+    b.parameters = device_parameters(fluid_, b.particles, boundary_);
+    // The search grid covers the tank where it is now (particles outside it are still found,
+    // only less efficiently; the readable lists are canonical, so this changes no bits).
+    const auto& lo = b.parameters.domain_min.s;
+    const auto& hi = b.parameters.domain_max.s;
+    b.settings.bounds_min = Float3{lo[0], lo[1], lo[2]};
+    b.settings.bounds_max = Float3{hi[0], hi[1], hi[2]};
     context().buffers().write(parameters_, 0, &b.parameters, sizeof(b.parameters));
+}
+
+// One step of the spring (host arithmetic, the same in every program and in the CPU reference);
+// a boundary at rest on its target costs nothing and leaves the parameters as they were.
+void SphSimulator::advance_boundary() {
+    if (at_rest(boundary_, spring_))
+        return;
+    advance(boundary_, spring_, bound_->parameters.dt);
+    place_tank();
+}
+
+void SphSimulator::copy_host_state() {
+    write_moving_boundary(data_sets().active().parameters(), boundary_);
 }
 
 // Every particle has the radius h/2 (the broad phase searches with R = h/2) and the mass m of the
@@ -189,6 +212,7 @@ void SphSimulator::advance_positions() {
     leave_fast_program();  // a switch from the fast program: its state moves to the data model
     fast_current_ = false;
     integrator().advance_positions(bound_->translation, bound_->particles, bound_->parameters.dt);
+    advance_boundary();
 }
 
 void SphSimulator::update_neighbour_lists() {
@@ -313,6 +337,9 @@ std::string SphSimulator::failed_checks() const {
 
 void SphSimulator::fast_step() {
     const auto& b = *bound_;
+    // The drift of this step: its kernel moved the particles at the end of the last step (or
+    // enter() does), so the boundary moves now, before the forces at x(n+1) see it.
+    advance_boundary();
     if (b.particles > 0) {
         if (!fast_)
             fast_ = std::make_unique<SphFastStep>(context());

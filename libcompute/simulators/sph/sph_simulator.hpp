@@ -8,7 +8,7 @@
 //   "advance positions"      v += dt/2 F/m; x += dt v          (integrators/, compensated x)
 //   "update neighbour lists" the broad phase with R = h/2 (+ skin), canonical ascending lists
 //   "density and pressure"   ρ_i = Σ m W_poly6, p = EOS(ρ)
-//   "forces"                 pressure, viscosity, surface tension, gravity, walls
+//   "forces"                 pressure, viscosity, surface tension, gravity, walls, push
 //   "advance velocities"     v += dt/2 F/m
 //   "check"                  NaN/Inf (every step, fatal, naming the particle); every
 //                            check_interval steps: particles outside the tank, peak |v| and |a|
@@ -18,6 +18,12 @@
 // cell-sorted structure-of-arrays state (sph_fast_step.hpp, docs/sph.md "The fast program"),
 // the same physics summed in cell order (agrees with the readable program to float rounding),
 // 5–6× its throughput. Programs may be switched between runs; the state moves along.
+//
+// The moving boundary (particle/moving_boundary.hpp, thesis §6.4) advances in the drift of every
+// program ("advance positions", or at the start of the "fast step", whose kernel drifted the
+// particles already): the tank's walls move with it and damp velocities relative to it. Its state
+// lives here between steps, is read from the parameters at each upload and written back to them
+// by copy_to_host, so checkpoints, `print` and commands see it.
 //
 // Forces are evaluated once before the first step. Steering works as in DEM, through the same
 // shell (particle/particle_simulator.hpp): commands act on the host attributes, the device state
@@ -81,6 +87,8 @@ class SphSimulator final : public ParticleSimulator {
     // The fast program's driver once it has run (else null), for its statistics.
     const SphFastStep* fast_step_driver() const { return fast_.get(); }
     std::uint32_t particle_count() const;
+    // The walls' displacement and velocity now (the parameters have it after copy_to_host).
+    const MovingBoundary& boundary() const { return boundary_; }
 
   private:
     struct Bound;
@@ -90,7 +98,11 @@ class SphSimulator final : public ParticleSimulator {
     void leave_fast_program() override;
     void discard_fast_program() override;
     void prepare_upload() override;
+    void copy_host_state() override;
     void upload_parameters();
+    // The device parameters, their buffer and the broad phase's bounds for the current tank.
+    void place_tank();
+    void advance_boundary();  // one dt of the boundary's spring, in the drift
 
     void advance_positions();
     void update_neighbour_lists();
@@ -112,6 +124,9 @@ class SphSimulator final : public ParticleSimulator {
     std::unique_ptr<SphFastStep> fast_;  // built on the first fast step
     bool fast_current_ = false;          // fast_ holds the current state (the AoS may be stale)
     SphDiagnostics diagnostics_;
+    FluidParameters fluid_;  // of the last upload
+    MovingBoundary boundary_;
+    BoundarySpring spring_;
     std::uint64_t measured_at_ = UINT64_MAX;  // step of the last measuring check
 };
 
