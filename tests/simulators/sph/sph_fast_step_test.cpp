@@ -228,9 +228,12 @@ void expect_within(const Differences& fast, const Differences& single, int steps
 }
 
 // Runs the fast step, the double reference and the float reference side by side, comparing
-// after each count of `checks`; returns the fast step's statistics at the end.
+// after each count of `checks`; returns the fast step's statistics at the end. `spring`, when
+// given, pulls the tank (moving_boundary.hpp): the driver advances the boundary before each step
+// and passes the displaced tank, as SphSimulator does; the references advance their own.
 SphFastStatistics expect_follows_reference(const Scene& scene, std::initializer_list<int> checks,
-                                           float skin = 0.1f) {
+                                           float skin = 0.1f,
+                                           const BoundarySpring* spring = nullptr) {
     auto reference = reference_of(scene);
     auto single = SphReference<float>(scene.fluid, reference.centres(), [&] {
         std::vector<SphReference<float>::Vec> v;
@@ -239,17 +242,30 @@ SphFastStatistics expect_follows_reference(const Scene& scene, std::initializer_
         return v;
     }());
     single.evaluate_forces();
+    MovingBoundary boundary;
+    if (spring) {
+        reference.set_boundary(boundary, *spring);
+        single.set_boundary(boundary, *spring);
+    }
     Buffers buffers(scene, reference);
     SphFastStep fast(testing::test_context(), 16, skin);
-    const auto params = params_of(scene);
+    auto params = params_of(scene);
     fast.enter(buffers.binding, params);
     EXPECT_EQ(fast.compensated_pairs(), needs_compensated_pairs(params));
     int done = 0;
     for (const int steps : checks) {
         for (; done < steps; ++done) {
+            if (spring) {
+                advance(boundary, *spring, params.dt);
+                params = device_parameters(scene.fluid, params.particle_count, boundary);
+            }
             fast.step(params);
             reference.step();
             single.step();
+        }
+        if (spring) {
+            EXPECT_EQ(reference.boundary().offset, boundary.offset);
+            EXPECT_EQ(single.boundary().velocity, boundary.velocity);
         }
         fast.leave();
         SCOPED_TRACE("after " + std::to_string(steps) + " steps");
@@ -313,6 +329,26 @@ TEST(SphFastStep, FollowsTheReferenceNearTheWalls) {
     const auto scene = scene_of(set);
     ASSERT_GE(scene.size(), 1000u);
     expect_follows_reference(scene, {1, 10});
+}
+
+TEST(SphFastStep, FollowsTheReferenceWhenPushedInAPulledTank) {
+    // The corner block of the test above, pushed along z by m · 5 m/s² (external_force) while its
+    // tank is pulled toward −x by 2 cm (τ = 0.01 s): the walls at x = 0 recede, those at x = 0.2
+    // come closer, the dashpots damp the velocity relative to them.
+    DataSet set("pulled corner");
+    auto fluid = fluid_for_spacing(0.01, 20.0);
+    fluid.gravity = {0, -9.81, 0};
+    fluid.domain_min = {0, 0, 0};
+    fluid.domain_max = {0.2, 0.2, 0.2};
+    fluid.external_force = {0, 0, 5 * fluid.particle_mass};
+    make_sph_data_set(set, fluid);
+    const double s = 0.01, inset = -0.3 * s;
+    add_lattice_block(set, {inset, inset, inset}, {0.12, 0.1, 0.12}, s, {-0.5, -0.5, -0.5});
+    const auto scene = scene_of(set);
+    BoundarySpring spring;
+    spring.target = {-0.02f, 0, 0};
+    spring.response_time = 0.01f;
+    expect_follows_reference(scene, {1, 10, 30}, 0.1f, &spring);
 }
 
 TEST(SphFastStep, ShuffledInputOfAnyCountGivesTheSameResultsInTheCallersOrder) {

@@ -19,8 +19,12 @@ namespace viper::sph {
 namespace {
 
 // A small dam break: 8 × 16 × 6 = 768 particles, the column collapsing against the walls — every
-// force term is active (pressure, viscosity, walls on five faces, gravity).
-DataSets small_dam_break(EquationOfState eos, double surface_tension = 0, double agitation = 0) {
+// force term is active (pressure, viscosity, walls on five faces, gravity). `pulled`: the steering
+// forces of thesis §6.4 act too — the tank is pulled 1 cm along x by the moving boundary's spring
+// (τ = 0.01 s, so its walls reach 0.37 m/s and push the column) and a push of m · 3 m/s² acts
+// along z (into the back wall).
+DataSets small_dam_break(EquationOfState eos, double surface_tension = 0, double agitation = 0,
+                         bool pulled = false) {
     DataSets sets;
     auto& set = sets.add("small dam break");
     DamBreakSpec spec;
@@ -30,6 +34,12 @@ DataSets small_dam_break(EquationOfState eos, double surface_tension = 0, double
     spec.equation_of_state = eos;
     build_dam_break(set, spec);
     set.parameters().set("surface_tension", static_cast<float>(surface_tension));
+    if (pulled) {
+        auto& p = set.parameters();
+        p.set("boundary_target", Float3{0.01f, 0, 0});
+        p.set("boundary_response_time", 0.01f);
+        p.set("external_force", Float3{0, 0, 3 * p.as<float>("particle_mass")});
+    }
     // Random velocities up to `agitation` per component, so viscosity acts from the first step.
     std::mt19937 random(7);
     std::uniform_real_distribution<float> component(-1.f, 1.f);
@@ -88,6 +98,7 @@ struct Case {
     double surface_tension;
     double agitation;
     const char* name;
+    bool pulled = false;  // the moving tank and the push (small_dam_break)
 };
 
 class KernelAgainstReference : public ::testing::TestWithParam<Case> {};
@@ -105,7 +116,14 @@ class KernelAgainstReference : public ::testing::TestWithParam<Case> {};
 // 6.0e-3, position 5.1e-5, the largest in the agitated case against double), while a wrong term
 // (sign, factor 2, a missing m/ρ) changes forces by O(1) at once. Surface tension switches on where
 // |n| ≥ l, a discontinuity: a particle at the threshold may flip between float and double, so the
-// double comparison after 100 steps skips those cases.
+// double comparison after 100 steps skips those cases. The pulled cases hold the same bounds
+// (measured after 100 steps: density 2.3e-6, velocity 1.6e-4, position 8.5e-6) except for the
+// force after 100 steps: a wall's dashpot switches on where a particle enters the walls' range
+// d_w, a jump of c_w |v − V| per unit mass, and the pulled walls approach the fluid at ~0.3 m/s
+// (8000/s × 0.3 m/s, ten times the largest other force), so a particle at the edge of the range
+// may flip between the device and either reference (measured: 5.4e-2 of the largest |F| at one
+// particle, 3e-9 m inside the range of the moving wall); their forces after 1 and 10 steps are
+// held.
 struct Bounds {
     int steps;
     double density, force, velocity, position;
@@ -118,7 +136,7 @@ constexpr Bounds kBounds[] = {
 
 TEST_P(KernelAgainstReference, AfterOneTenAndHundredSteps) {
     const auto& c = GetParam();
-    auto sets = small_dam_break(c.eos, c.surface_tension, c.agitation);
+    auto sets = small_dam_break(c.eos, c.surface_tension, c.agitation, c.pulled);
     auto reference_float = SphReference<float>::from(sets.active());
     auto reference_double = SphReference<double>::from(sets.active());
     reference_float.evaluate_forces();
@@ -143,7 +161,9 @@ TEST_P(KernelAgainstReference, AfterOneTenAndHundredSteps) {
             SCOPED_TRACE(std::string(c.name) + ", " + which + " reference, after " +
                          std::to_string(bound.steps) + " steps");
             EXPECT_LT(d.density, bound.density);
-            EXPECT_LT(d.force, bound.force);
+            if (!(c.pulled && bound.steps == 100)) {
+                EXPECT_LT(d.force, bound.force);
+            }
             EXPECT_LT(d.velocity, bound.velocity);
             EXPECT_LT(d.position, bound.position);
         }
@@ -156,7 +176,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{EquationOfState::IdealGas, 0, 0, "ideal_gas"},
                       Case{EquationOfState::Tait, 0.0728, 0, "tait_surface_tension"},
                       Case{EquationOfState::Tait, 0, 0.1, "tait_agitated"},
-                      Case{EquationOfState::IdealGas, 0.0728, 0.1, "ideal_gas_agitated_surface"}),
+                      Case{EquationOfState::IdealGas, 0.0728, 0.1, "ideal_gas_agitated_surface"},
+                      Case{EquationOfState::Tait, 0, 0, "tait_pulled_and_pushed", true},
+                      Case{EquationOfState::Tait, 0, 0.1, "tait_agitated_pulled_and_pushed", true}),
     [](const auto& test) { return std::string(test.param.name); });
 
 TEST(SphSimulator, RepeatsItselfBitForBit) {
@@ -242,32 +264,45 @@ SphOptions program(const char* name) {
 // The fast program (sph_fast_step.hpp) computes the same physics as the readable one, summed
 // in cell order: after 100 steps of the agitated dam break they agree within the bounds above
 // for 100 steps against the float reference (the fast step's own test, sph_fast_step_test.cpp,
-// holds it to the reference per attribute).
+// holds it to the reference per attribute) — also in the pulled tank with the push, where both
+// programs move the walls by the same host arithmetic (the same bits of the boundary's state).
 TEST(SphSimulator, FastProgramFollowsTheReadableOne) {
-    const auto run = [](const char* name) {
-        SphSimulator simulator(testing::test_context(),
-                               small_dam_break(EquationOfState::Tait, 0, 0.1), program(name));
-        simulator.run_iterations(100);
-        simulator.copy_to_host();
-        return std::pair{SphReference<double>::from(simulator.data_sets().active()),
-                         simulator.diagnostics()};
-    };
-    const auto [readable, readable_checks] = run("readable");
-    auto fast_sets = small_dam_break(EquationOfState::Tait, 0, 0.1);
-    SphSimulator fast(testing::test_context(), std::move(fast_sets), program("fast"));
-    fast.run_iterations(100);
-    fast.copy_to_host();
-    const auto d = compare(fast.data_sets().active(), readable, 0.005);
-    const auto& bound = kBounds[2];
-    EXPECT_LT(d.density, bound.density);
-    EXPECT_LT(d.force, bound.force);
-    EXPECT_LT(d.velocity, bound.velocity);
-    EXPECT_LT(d.position, bound.position);
-    // The check step runs on the fast program's state too.
-    EXPECT_EQ(fast.diagnostics().checks, readable_checks.checks);
-    EXPECT_NEAR(fast.diagnostics().max_speed, readable_checks.max_speed,
-                0.01 * readable_checks.max_speed);
-    EXPECT_EQ(fast.steps(), 100u);
+    for (const bool pulled : {false, true}) {
+        SCOPED_TRACE(pulled ? "pulled and pushed" : "plain");
+        const auto run = [pulled](const char* name) {
+            SphSimulator simulator(testing::test_context(),
+                                   small_dam_break(EquationOfState::Tait, 0, 0.1, pulled),
+                                   program(name));
+            simulator.run_iterations(100);
+            simulator.copy_to_host();
+            return std::pair{SphReference<double>::from(simulator.data_sets().active()),
+                             simulator.diagnostics()};
+        };
+        const auto [readable, readable_checks] = run("readable");
+        SphSimulator fast(testing::test_context(),
+                          small_dam_break(EquationOfState::Tait, 0, 0.1, pulled), program("fast"));
+        fast.run_iterations(100);
+        fast.copy_to_host();
+        const auto d = compare(fast.data_sets().active(), readable, 0.005);
+        const auto& bound = kBounds[2];
+        EXPECT_LT(d.density, bound.density);
+        EXPECT_LT(d.force, bound.force);
+        EXPECT_LT(d.velocity, bound.velocity);
+        EXPECT_LT(d.position, bound.position);
+        // The check step runs on the fast program's state too.
+        EXPECT_EQ(fast.diagnostics().checks, readable_checks.checks);
+        EXPECT_NEAR(fast.diagnostics().max_speed, readable_checks.max_speed,
+                    0.01 * readable_checks.max_speed);
+        EXPECT_EQ(fast.steps(), 100u);
+        const auto& boundary = fast.boundary();
+        const auto& readable_boundary = readable.boundary();
+        EXPECT_EQ(boundary.offset, readable_boundary.offset);
+        EXPECT_EQ(boundary.offset_low, readable_boundary.offset_low);
+        EXPECT_EQ(boundary.velocity, readable_boundary.velocity);
+        if (pulled) {
+            EXPECT_GT(boundary.offset.x, 1e-3f);  // the walls moved: 2.7 mm in 100 steps
+        }
+    }
 }
 
 // Programs switch between runs and commands act on the state in between: readable, fast and
