@@ -40,6 +40,7 @@ TEST(SphScene, GeneratorKeysAndParameterOverridesApply) {
         "sph": {"generator": "dam_break", "column_width": 0.04, "tank_length": 0.12,
                 "tank_height": 0.1, "equation_of_state": "ideal_gas",
                 "parameters": {"surface_tension": 0.07, "gravity": [0, -1, 0],
+                               "external_force": [0.5, 0, -0.25],
                                "clamp_negative_pressure": false}},
         "run": {"steps": 5, "program": "readable"}})",
                                           "s.json");
@@ -49,6 +50,7 @@ TEST(SphScene, GeneratorKeysAndParameterOverridesApply) {
     EXPECT_EQ(fluid.equation_of_state, EquationOfState::IdealGas);
     EXPECT_FLOAT_EQ(float(fluid.surface_tension), 0.07f);
     EXPECT_FLOAT_EQ(float(fluid.gravity[1]), -1.f);
+    EXPECT_EQ(set.parameters().as<Float3>("external_force"), (Float3{0.5f, 0, -0.25f}));
     EXPECT_FALSE(fluid.clamp_negative_pressure);
     EXPECT_EQ(scene.run.steps, 5u);
 }
@@ -67,6 +69,12 @@ TEST(SphScene, MistakesNameTheFileThePathAndTheReason) {
     EXPECT_NE(error_of(head + R"("sph": {"generator": "dam_break",
                                          "parameters": {"viscosity": -2}}})")
                   .find("s.json: sph.parameters.viscosity: must be >= 0"),
+              std::string::npos);
+    // A push a float cannot hold.
+    EXPECT_NE(error_of(head + R"("sph": {"generator": "dam_break",
+                                         "parameters": {"external_force": [0, 1e300, 0]}}})")
+                  .find("s.json: sph.parameters.external_force: SPH parameter 'external_force' "
+                        "must be finite"),
               std::string::npos);
     // h larger than half the tank's depth: the mirrored walls need 2h.
     EXPECT_NE(error_of(head + R"("sph": {"generator": "dam_break",
