@@ -155,9 +155,9 @@ __kernel void sph_forces(__global const float4* position, __global const float4*
 /* The guards (docs/sph.md), the DEM's convention (dem_check): status[0]: lowest particle with a
  * non-finite position, velocity or force (atomic_min; 0xffffffff: none), touched only by
  * failing particles, so the every-step launch with measure = 0 costs one pass and a 16-byte
- * read. With measure: status[1]: particles outside the (displaced) tank; status[2], status[3]: bits of
- * the largest |v| and |F|/m (non-negative floats order like their bit patterns, so atomic_max
- * on uint works). */
+ * read. With measure: status[1]: particles outside the tank (as the moving boundary displaced
+ * it); status[2], status[3]: bits of the largest |v| and |F|/m (non-negative floats order like
+ * their bit patterns, so atomic_max on uint works). */
 __kernel void sph_check(__global const float4* position, __global const float4* velocity,
                         __global const float4* force, __global uint* status,
                         __global const vp_sph_params* params, const int measure) {

@@ -22,8 +22,9 @@
  *   sph_fast_density: ρ_i = Σ_j m W_poly6 (self and the walls' mirror images included),
  *                     p_i = EOS(ρ_i)                                          (docs/sph.md 1, 2)
  *   sph_fast_forces:  F_i at x(n+1) with v(n+1/2) (pressure, viscosity, surface tension,
- *                     gravity, walls, external force: docs/sph.md 3), then v(n+1) = v(n+1/2) + dt/2 F/m, the
- *                     next step's v(n+3/2) = v(n+1) + dt/2 F/m and x(n+2) = x(n+1) + dt v(n+3/2)
+ *                     gravity, walls, external force: docs/sph.md 3), then
+ *                     v(n+1) = v(n+1/2) + dt/2 F/m, the next step's
+ *                     v(n+3/2) = v(n+1) + dt/2 F/m and x(n+2) = x(n+1) + dt v(n+3/2)
  *                     (TwoSum, compensated), written to the other buffer of a ping-pong pair
  *                     (neighbours still read x(n+1), v(n+1/2)).
  * sph_fast_enter turns the data model's float4 state after step n into x(n+1), v(n+1/2);
