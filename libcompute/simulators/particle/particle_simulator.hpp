@@ -83,6 +83,10 @@ class ParticleSimulator : public Simulator {
     // check step's.
     virtual void check_final_state() {}
 
+    // The walls' displacement and velocity now (moving_boundary.hpp; the parameters have it
+    // after copy_to_host).
+    const MovingBoundary& moving_boundary() const { return boundary_; }
+
   protected:
     // `label` names the simulator in messages ("DEM"); `programs` as for Simulator.
     ParticleSimulator(std::string name, std::string label, ComputeContext& context,
@@ -117,10 +121,15 @@ class ParticleSimulator : public Simulator {
     Broadphase& search() { return *broadphase_; }
     RebuildSchedule& rebuild() { return rebuild_; }
     VelocityVerlet& integrator() { return integrator_; }
-    // The walls' displacement and velocity now; the drift of every program advances it by one
-    // step (the contacts of step n+1 see the boundary of step n+1).
-    const MovingBoundary& moving_boundary() const { return boundary_; }
-    void advance_moving_boundary(float dt) { advance(boundary_, spring_, dt); }
+    // One step of the boundary's spring: the drift of every program calls it once (the
+    // contacts of step n+1 see the boundary of step n+1). False when it rests on its target,
+    // where nothing changes.
+    bool advance_moving_boundary(float dt) {
+        if (at_rest(boundary_, spring_))
+            return false;
+        advance(boundary_, spring_, dt);
+        return true;
+    }
 
   private:
     void finish_device_work() final;
