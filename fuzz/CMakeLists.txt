@@ -14,6 +14,9 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The viewer's script reader calls no GL or GLFW function; some headers it needs are theirs.
+find_package(glm REQUIRED)
+find_path(GLFW_INCLUDE_DIR GLFW/glfw3.h REQUIRED)
 
 set(sim ${PROJECT_SOURCE_DIR}/libcompute/simulators)
 set(runtime ${PROJECT_SOURCE_DIR}/libcompute/runtime)
@@ -30,9 +33,17 @@ add_library(viper_fuzz_readers STATIC
   ${sim}/sph/sph_scene.cpp ${sim}/sph/sph_scenes.cpp ${sim}/sph/sph_data.cpp
   ${sim}/labsphere/labsphere_scene.cpp ${sim}/labsphere/labsphere_data.cpp
   ${sim}/output/checkpoint.cpp ${sim}/output/atomic_file.cpp
-  ${sim}/output/frame_writer.cpp ${sim}/output/vtk.cpp ${sim}/output/text_formats.cpp)
+  ${sim}/output/frame_writer.cpp ${sim}/output/vtk.cpp ${sim}/output/text_formats.cpp
+  ${PROJECT_SOURCE_DIR}/libcompute/steering/speech/wav.cpp
+  ${PROJECT_SOURCE_DIR}/viewer/script_input.cpp ${PROJECT_SOURCE_DIR}/viewer/input_actions.cpp)
 target_compile_options(viper_fuzz_readers PUBLIC ${sanitizers}
                        PRIVATE -fsanitize=fuzzer-no-link -O1)
+# The key bindings (input_actions.cpp) read the effect names of render_settings.hpp (glm types)
+# and GLFW's key codes, with the definition viper_viewer compiles glm with.
+target_link_libraries(viper_fuzz_readers PRIVATE glm::glm)
+target_include_directories(viper_fuzz_readers SYSTEM PRIVATE ${GLFW_INCLUDE_DIR})
+set_source_files_properties(${PROJECT_SOURCE_DIR}/viewer/input_actions.cpp PROPERTIES
+                            COMPILE_DEFINITIONS GLM_FORCE_CXX17)
 
 file(GLOB opencl_sources CONFIGURE_DEPENDS ${runtime}/opencl/*.cpp)
 file(GLOB simulator_sources CONFIGURE_DEPENDS ${runtime}/simulator/*.cpp)
@@ -130,3 +141,12 @@ viper_add_fuzzer(particle_files particle_file_fuzzer.cpp
 # The steering phrase parser and the command log of --replay: the first byte picks which
 # (steering_fuzzer.cpp).
 viper_add_fuzzer(steering steering_fuzzer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/corpus/steering SECONDS 30)
+
+# The WAV reader of the speech inputs (wav.hpp, apart from PocketSphinx): a small binary parser.
+viper_add_fuzzer(wav wav_fuzzer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/corpus/wav
+                 DICT ${CMAKE_CURRENT_SOURCE_DIR}/dictionaries/wav.dict SECONDS 30)
+
+# The viewer's scripted input (viewer/script_input.hpp, `viper view --script`): JSON lines.
+viper_add_fuzzer(viewer_script viewer_script_fuzzer.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/viewer_script
+                 DICT ${CMAKE_CURRENT_SOURCE_DIR}/dictionaries/viewer_script.dict SECONDS 30)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -17,7 +18,26 @@ using nlohmann::json;
 
 constexpr const char* kFields =
     "frame, and one of say, key, hand, left_hand, shoulders, orbit, zoom, screenshot, quit";
-constexpr int kMaxDepth = 4;  // {"hand": [..]} is 2 deep
+constexpr int kMaxDepth = 4;                                 // {"hand": [..]} is 2 deep
+constexpr double kMinZoom = 1e-3, kMaxZoom = 1e3;            // one event's
+constexpr double kMinTotalZoom = 1e-6, kMaxTotalZoom = 1e6;  // all the script's together
+
+// A name from the file as an error shows it: printable ASCII as it is, other bytes as \xNN, at
+// most 40 characters, so that a hostile name cannot garble the terminal or the overlay.
+std::string shown(std::string_view name) {
+    constexpr std::size_t kLongest = 40;
+    std::string out;
+    for (std::size_t i = 0; i < name.size() && i < kLongest; ++i) {
+        const auto c = static_cast<unsigned char>(name[i]);
+        if (c >= 0x20 && c < 0x7F) {
+            out += char(c);
+        } else {
+            constexpr const char* kHex = "0123456789abcdef";
+            out += {'\\', 'x', kHex[c >> 4], kHex[c & 0xF]};
+        }
+    }
+    return name.size() > kLongest ? out + "..." : out;
+}
 
 // The deepest nesting of brackets outside strings, counted before the parser sees the line.
 int nesting(std::string_view line) {
@@ -108,7 +128,7 @@ ScriptEvent parse_event(const json& object, const LineReader& in) {
         } else if (field == "key") {
             const std::string name = in.text(value, field, 16);
             if (!press_key(name, event.actions))
-                in.fail("unknown key '" + name + "' (known: " + key_names() + ")");
+                in.fail("unknown key '" + shown(name) + "' (known: " + key_names() + ")");
         } else if (field == "hand") {
             event.right_hand = in.vector(value, field, 10);
         } else if (field == "left_hand") {
@@ -120,7 +140,7 @@ ScriptEvent parse_event(const json& object, const LineReader& in) {
             event.actions.orbit_yaw = float(v[0]);
             event.actions.orbit_pitch = float(v[1]);
         } else if (field == "zoom") {
-            event.actions.zoom = float(in.number(value, field, 1e-3, 1e3));
+            event.actions.zoom = float(in.number(value, field, kMinZoom, kMaxZoom));
         } else if (field == "screenshot") {
             event.actions.screenshots.push_back(in.text(value, field, 4096));
         } else if (field == "quit") {
@@ -128,7 +148,7 @@ ScriptEvent parse_event(const json& object, const LineReader& in) {
                 in.fail("'quit' must be true");
             event.actions.quit = true;
         } else {
-            in.fail("unknown field '" + field + "' (fields: " + std::string(kFields) + ")");
+            in.fail("unknown field '" + shown(field) + "' (fields: " + std::string(kFields) + ")");
         }
     }
     if (actions != 1)
@@ -164,6 +184,8 @@ std::vector<ScriptEvent> parse_script(std::string_view text, std::string_view so
         json object = json::parse(line.begin(), line.end(), nullptr, /*allow_exceptions=*/false);
         if (object.is_discarded())
             in.fail("not a JSON object (expected {\"frame\": N, \"say\": \"...\"} and the like)");
+        if (events.size() == kMaxScriptEvents)
+            in.fail("more than " + std::to_string(kMaxScriptEvents) + " events");
         ScriptEvent event = parse_event(object, in);
         event.line = number;
         events.push_back(std::move(event));
@@ -174,6 +196,11 @@ std::vector<ScriptEvent> parse_script(std::string_view text, std::string_view so
 }
 
 std::vector<ScriptEvent> read_script(const std::string& path) {
+    // A folder opens and reads as empty: it would be a script without events. (A pipe is read:
+    // `--script <(generate)`.)
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error))
+        throw Error("script " + path + ": is a folder, not a file");
     std::ifstream file(path, std::ios::binary);
     if (!file)
         throw Error("script " + path + ": cannot be opened");
@@ -208,6 +235,12 @@ std::optional<InputSource::Update> ScriptInput::read(std::uint64_t) {
     }
     if (body_moved)
         update.actions.body = body_;
+    // The zooms multiply (those of one frame here, those of all frames in the camera), so
+    // their product is bounded, not each factor alone.
+    const double zoom =
+        std::clamp(zoom_ * double(update.actions.zoom), kMinTotalZoom, kMaxTotalZoom);
+    update.actions.zoom = float(zoom / zoom_);
+    zoom_ = zoom;
     return update;
 }
 

@@ -36,6 +36,7 @@ struct ScriptEvent {
 
 inline constexpr std::size_t kMaxScriptBytes = 16u << 20;
 inline constexpr std::size_t kMaxScriptLine = 4096;
+inline constexpr std::size_t kMaxScriptEvents = 100'000;  // ~28 min of one event per frame at 60 Hz
 inline constexpr std::uint64_t kMaxScriptFrame = 1'000'000'000;
 
 // The events of a script's text, sorted by frame (stable). viper::Error "SOURCE:LINE: ..."
@@ -44,7 +45,8 @@ std::vector<ScriptEvent> parse_script(std::string_view text, std::string_view so
 std::vector<ScriptEvent> read_script(const std::string& path);
 
 // The script as an input system: each read hands over the events of the next frame that has
-// any, to be taken at that frame.
+// any, to be taken at that frame. Zooms multiply, and the product of all the script's zooms
+// stays within [1e-6, 1e6]: 13 zooms of 1e3 would make the camera's distance infinite.
 class ScriptInput final : public InputSource {
   public:
     explicit ScriptInput(std::vector<ScriptEvent> events);
@@ -55,6 +57,7 @@ class ScriptInput final : public InputSource {
     std::vector<ScriptEvent> events_;
     std::size_t next_ = 0;
     steering::TrackedBody body_ = steering::rest_pose();
+    double zoom_ = 1;  // the product of the zooms handed over
 };
 
 }  // namespace viper::viewer

@@ -4,9 +4,9 @@
 //
 // As every input system (§2.2), speech sits behind an interface with a dummy: SpeechInput is
 // polled for Recognitions; MicrophoneSpeech listens (`viper --speech`), FileSpeech reads WAV
-// files (tests, demos), DummySpeech hands out what it was given. The recognised text goes
-// through the same parser as typed text; a result below the confidence threshold is shown, not
-// applied (Recognition::accepted).
+// files (tests, demos; the reader is wav.hpp), DummySpeech hands out what it was given. The
+// recognised text goes through the same parser as typed text; a result below the confidence
+// threshold is shown, not applied (Recognition::accepted).
 //
 //   speech::MicrophoneSpeech microphone(steering::jsgf(words));
 //   if (auto heard = microphone.poll(); heard && heard->accepted)
@@ -29,15 +29,9 @@
 #include <utility>
 #include <vector>
 
+#include "libcompute/steering/speech/wav.hpp"
+
 namespace viper::steering::speech {
-
-inline constexpr int kSampleRate = 16000;  // Hz, mono, 16-bit: what the en-us model was trained on
-
-// A model that cannot be loaded, a grammar it cannot take, a device that does not open, a WAV
-// file that is not 16 kHz mono 16-bit PCM: one line naming the path, word or field.
-struct SpeechError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 struct Recognition {
     std::string text;       // the words heard, one space between them; empty: nothing in grammar
@@ -81,14 +75,6 @@ class Recogniser {
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
-
-// 16 kHz mono 16-bit PCM samples of a RIFF/WAVE file. Throws SpeechError naming the file and
-// the field (chunk size, format, channels, sample rate, bits) of anything else.
-std::vector<std::int16_t> read_wav(const std::filesystem::path& path);
-// The same from bytes in memory; `name` is what errors call them.
-std::vector<std::int16_t> parse_wav(std::span<const std::byte> bytes, std::string_view name);
-// A 16 kHz mono 16-bit PCM WAV file of `samples`.
-void write_wav(const std::filesystem::path& path, std::span<const std::int16_t> samples);
 
 // The interface of every speech input (§2.2): recognised utterances, oldest first.
 class SpeechInput {

@@ -1,5 +1,5 @@
-// speech_input_test.cpp — the WAV reader against hostile files, the recogniser's errors, and
-// the speech inputs behind SpeechInput (thesis §2.2: an interface, an implementation, a dummy).
+// speech_input_test.cpp — the recogniser's errors and the speech inputs behind SpeechInput (thesis
+// §2.2: an interface, an implementation, a dummy).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -17,108 +17,6 @@ namespace viper::steering::speech {
 namespace {
 
 using ::testing::HasSubstr;
-
-// A canonical 44-byte-header PCM WAV file, with fields to spoil.
-struct Wav {
-    std::uint16_t format = 1, channels = 1, bits = 16, block_align = 2;
-    std::uint32_t rate = 16000, byte_rate = 32000;
-    std::vector<std::int16_t> samples = {1, -2, 300, -32768, 32767};
-    std::vector<std::byte> bytes() const {
-        std::vector<std::byte> b;
-        auto put = [&](std::uint32_t v, int n) {
-            for (int i = 0; i < n; ++i)
-                b.push_back(std::byte((v >> (8 * i)) & 0xFF));
-        };
-        auto tag = [&](const char* t) {
-            for (int i = 0; i < 4; ++i)
-                b.push_back(std::byte(t[i]));
-        };
-        const auto data = std::uint32_t(samples.size() * 2);
-        tag("RIFF");
-        put(36 + data, 4);
-        tag("WAVE");
-        tag("fmt ");
-        put(16, 4);
-        put(format, 2);
-        put(channels, 2);
-        put(rate, 4);
-        put(byte_rate, 4);
-        put(block_align, 2);
-        put(bits, 2);
-        tag("data");
-        put(data, 4);
-        for (std::int16_t s : samples)
-            put(std::uint16_t(s), 2);
-        return b;
-    }
-};
-
-std::string error_of(const std::vector<std::byte>& bytes) {
-    try {
-        parse_wav(bytes, "x.wav");
-    } catch (const SpeechError& e) {
-        return e.what();
-    }
-    return "no error";
-}
-
-TEST(SpeechWav, ReadsWhatWriteWavWrote) {
-    const std::vector<std::int16_t> samples = {0, 1, -1, 12345, -32768, 32767};
-    const auto path = std::filesystem::current_path() / "speech_roundtrip.wav";
-    write_wav(path, samples);
-    EXPECT_EQ(read_wav(path), samples);
-    EXPECT_EQ(parse_wav(Wav{}.bytes(), "x.wav"), Wav{}.samples);
-}
-
-TEST(SpeechWav, RefusesOtherFormatsNamingTheField) {
-    Wav stereo;
-    stereo.channels = 2;
-    EXPECT_THAT(error_of(stereo.bytes()), HasSubstr("x.wav: channels is 2; need 1"));
-    Wav cd;
-    cd.rate = 22050;
-    EXPECT_THAT(error_of(cd.bytes()), HasSubstr("x.wav: sample rate is 22050 Hz; need 16000 Hz"));
-    Wav eight;
-    eight.bits = 8;
-    EXPECT_THAT(error_of(eight.bytes()), HasSubstr("bits per sample is 8; need 16"));
-    Wav fl;
-    fl.format = 3;
-    EXPECT_THAT(error_of(fl.bytes()), HasSubstr("audio format is 3 (PCM); need 1 (PCM)"));
-    Wav align;
-    align.block_align = 4;
-    EXPECT_THAT(error_of(align.bytes()), HasSubstr("block align is 4 bytes; need 2 bytes"));
-}
-
-TEST(SpeechWav, RefusesHostileSizes) {
-    auto bytes = Wav{}.bytes();
-    EXPECT_THAT(error_of({bytes.begin(), bytes.begin() + 8}), HasSubstr("not a RIFF/WAVE file"));
-    auto riff = bytes;
-    riff[4] = std::byte(0xFF);  // RIFF size beyond the file
-    riff[5] = std::byte(0xFF);
-    EXPECT_THAT(error_of(riff), HasSubstr("RIFF chunk size is 65535 bytes; the file holds 46"));
-    auto data = bytes;
-    data[40] = std::byte(0xF0);  // data size beyond the RIFF chunk
-    EXPECT_THAT(error_of(data), HasSubstr("'data' chunk size is 240 bytes; only 10 remain"));
-    auto odd = bytes;
-    odd[40] = std::byte(9);  // an odd number of bytes: no whole samples
-    odd[4] = std::byte(36 + 10);
-    EXPECT_THAT(error_of(odd), HasSubstr("'data' chunk size is 9 bytes; need a whole number"));
-    auto fmt = bytes;
-    fmt[16] = std::byte(8);  // fmt chunk too short
-    EXPECT_THAT(error_of(fmt), HasSubstr("'fmt ' chunk size is 8 bytes; need 16"));
-    auto swapped = bytes;  // data before fmt
-    std::copy_n("data", 4, reinterpret_cast<char*>(&swapped[12]));
-    EXPECT_THAT(error_of(swapped), HasSubstr("'data' chunk before the 'fmt ' chunk"));
-    EXPECT_THAT(error_of({bytes.begin(), bytes.begin() + 36}), HasSubstr("RIFF chunk size"));
-}
-
-TEST(SpeechWav, ReadWavNamesAMissingFile) {
-    try {
-        read_wav("no/such/file.wav");
-        FAIL();
-    } catch (const SpeechError& e) {
-        EXPECT_THAT(e.what(), HasSubstr("no/such/file.wav: cannot open"));
-    }
-}
 
 constexpr const char* kGrammar =
     "#JSGF V1.0;\ngrammar g;\npublic <c> = start | pause | unfreeze | select <n> sph particles;\n"
