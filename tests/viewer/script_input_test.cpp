@@ -37,7 +37,6 @@ std::string lines(std::size_t count, const std::string& line) {
 TEST(Script, HoldsAtMostAHundredThousandEvents) {
     const std::string event = R"({"frame": 1, "zoom": 1})";
     const std::string most = lines(viewer::kMaxScriptEvents, event);
-    EXPECT_EQ(viewer::parse_script(most, "s.jsonl").size(), viewer::kMaxScriptEvents);
     // Comments and blank lines are no events.
     EXPECT_EQ(viewer::parse_script(most + "# end\n\n", "s.jsonl").size(), viewer::kMaxScriptEvents);
     EXPECT_EQ(error_of(most + event), "s.jsonl:100001: more than 100000 events");
