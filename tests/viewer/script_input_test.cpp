@@ -1,13 +1,17 @@
 // Specification: the scripted input file (viewer/script_input.hpp) against a hostile sender,
 // the cases the fuzzer (fuzz/viewer_script_fuzzer.cpp) checks: a bounded number of events,
-// zooms whose product stays finite, names from the file shown escaped and short, and a folder
-// refused. No window: these run without a display (--gtest_filter='Script*').
+// zooms whose product stays finite, names from the file shown escaped and short, a folder
+// refused and a pipe read. No window: these run without a display (--gtest_filter='Script*').
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "libcompute/runtime/error.hpp"
 #include "viewer/script_input.hpp"
@@ -89,8 +93,9 @@ TEST(Script, NamesFromTheFileAreShownEscapedAndShort) {
               0u);
 }
 
-// A folder opens as a stream and reads as empty, which would be a script without events.
-TEST(Script, ReadScriptRefusesAFolder) {
+// A folder opens as a stream and reads as empty, which would be a script without events; a
+// pipe (`--script <(generate)`) is read to its end.
+TEST(Script, ReadScriptRefusesAFolderAndReadsAPipe) {
     const auto dir =
         std::filesystem::temp_directory_path() / ("viper_script_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
@@ -101,6 +106,16 @@ TEST(Script, ReadScriptRefusesAFolder) {
         EXPECT_EQ(std::string(error.what()),
                   "script " + dir.string() + ": is a folder, not a file");
     }
+    const auto pipe = dir / "script.jsonl";
+    ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+    std::thread writer([&] {
+        std::ofstream(pipe) << R"({"frame": 2, "say": "start"})"
+                            << "\n";
+    });
+    const auto events = viewer::read_script(pipe.string());
+    writer.join();
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].actions.phrases, std::vector<std::string>{"start"});
     std::filesystem::remove_all(dir);
 }
 
