@@ -12,7 +12,6 @@
 
 #include "viewer/console.hpp"
 #include "viewer/detail/input_actions.hpp"
-#include "viewer/render_settings.hpp"
 #include "viewer/window.hpp"
 
 namespace viper::viewer {
