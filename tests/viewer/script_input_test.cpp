@@ -37,13 +37,14 @@ std::string lines(std::size_t count, const std::string& line) {
 }
 
 // 100 000 events (~28 minutes of one per frame at 60 Hz) are read; one more is refused, naming
-// its line, so that 16 MiB of tiny events cannot fill the memory with ~400-byte events.
+// its line, so that 16 MiB of tiny events cannot fill the memory with 424-byte events. The
+// refusal comes at the 100 001st event, not before, and comments and blank lines do not count:
+// line 100 003 is that event here. (One parse of 100 001 events: 0.2 s, 2.6 s under ASan.)
 TEST(Script, HoldsAtMostAHundredThousandEvents) {
     const std::string event = R"({"frame": 1, "zoom": 1})";
-    const std::string most = lines(viewer::kMaxScriptEvents, event);
-    // Comments and blank lines are no events.
-    EXPECT_EQ(viewer::parse_script(most + "# end\n\n", "s.jsonl").size(), viewer::kMaxScriptEvents);
-    EXPECT_EQ(error_of(most + event), "s.jsonl:100001: more than 100000 events");
+    const std::string half = lines(viewer::kMaxScriptEvents / 2, event);
+    EXPECT_EQ(error_of(half + "# a comment\n\n" + half + event),
+              "s.jsonl:100003: more than 100000 events");
 }
 
 // Each zoom is at most 1e3, but zooms multiply: 13 of them, in one frame or one a frame, would
