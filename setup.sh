@@ -5,7 +5,7 @@
 #                                      no benchmarks), run it (default: `run`, the embedded scene)
 #   ./setup.sh test                    install packages, build with -Werror (ci preset) and
 #                                      with ASan+UBSan (asan preset), run every test in both,
-#                                      then fuzz each reader of outside input for a minute
+#                                      then fuzz each reader of outside input for half a minute
 #                                      (fuzz preset: clang + libFuzzer, fails on a finding)
 #   ./setup.sh deps                    only install the Debian packages (as root)
 #   ./setup.sh build [preset]          only configure and build (default preset: release)
