@@ -9,6 +9,10 @@
 // Programs: dense/agitated run the thesis program (the reference path), dense_fast/agitated_fast
 // the fast program (one vectorised kernel per step, dem_fast_step.hpp). Compare them as a ratio
 // within one run: the machine is shared and absolute timings are noisy.
+//   dense_fast_moving: dense_fast with the boundary in motion (thesis §6.4 "move boundary"): the
+//             walls pulled up toward +R at up to 0.5 m/s, so every step moves them and the wall
+//             lists are rebuilt each skin/2 of travel; its ratio to dense_fast is what a moving
+//             boundary costs.
 // Counters: particle_steps_per_second, and ms_per_step_<kernel> from profiling events.
 #include <benchmark/benchmark.h>
 
@@ -26,12 +30,20 @@ namespace {
 // spin up).
 constexpr int kIterations = 200;
 
-void run(benchmark::State& state, double spacing, double speed, const char* program = "thesis") {
+void run(benchmark::State& state, double spacing, double speed, const char* program = "thesis",
+         bool moving_boundary = false) {
     ComputeContext context({.device = "", .profiling = true});
     const auto n = static_cast<std::size_t>(state.range(0));
     DemOptions options;
     options.program = program;
-    DemSimulator simulator(context, bench::lattice_scene(n, spacing, speed), options);
+    DataSets scene = bench::lattice_scene(n, spacing, speed);
+    if (moving_boundary) {
+        auto& parameters = scene.active().parameters();
+        parameters.set("boundary_target", Float3{0.f, 0.5f, 0.f});
+        parameters.set("boundary_response_time", 0.5f);
+        parameters.set("boundary_max_speed", 0.5f);
+    }
+    DemSimulator simulator(context, std::move(scene), options);
     bench::warm_up(simulator, context);
     const std::uint64_t steps = bench::timed_steps(state, simulator, context);
     bench::report_step_rates(state, context, steps, n);
@@ -56,6 +68,9 @@ void dense_fast(benchmark::State& state) {
 void agitated_fast(benchmark::State& state) {
     run(state, 1.05, 2.0, "fast");
 }
+void dense_fast_moving(benchmark::State& state) {
+    run(state, 1.0, 0.0, "fast", true);
+}
 
 // The sizes of issue 3 and a fixed number of iterations (see kIterations).
 void sizes(benchmark::internal::Benchmark* b) {
@@ -67,6 +82,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(dense)->Apply(sizes);
 BENCHMARK(agitated)->Apply(sizes);
 BENCHMARK(dense_fast)->Apply(sizes);
+BENCHMARK(dense_fast_moving)->Apply(sizes);
 BENCHMARK(agitated_fast)->Apply(sizes);
 
 }  // namespace

@@ -4,7 +4,7 @@
 # commands it applied; the log must hold the selection.
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-execute_process(COMMAND sh -c "espeak-ng -v en-us+klatt3 -s 160 --stdout 'select all spheres' | sox -t wav - -r 16000 -c 1 -b 16 ${WORK}/select.wav"
+execute_process(COMMAND sh -c "espeak-ng -v en-us+klatt3 -s 160 --stdout 'select all spheres' | sox -R -t wav - -r 16000 -c 1 -b 16 ${WORK}/select.wav"
                 RESULT_VARIABLE status ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "espeak-ng or sox failed (apt-get install espeak-ng sox): ${err}")

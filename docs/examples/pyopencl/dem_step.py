@@ -36,13 +36,15 @@ LOCAL_SIZE = 64  # VP_PARTICLE_LOCAL_SIZE, kernels/common/viper_shared.h
 # The structs of kernels/common/viper_shared.h (sizes and offsets: docs/kernels.md).
 CONTACT_PARAMS = np.dtype([("stiffness", np.float32), ("normal_damping", np.float32),
                            ("tangential_damping", np.float32), ("friction", np.float32)])
+# The boundary fields stay zero here: walls at rest (docs/dem.md, "The moving boundary").
 DEM_PARAMS = np.dtype({
-    "names": ["gravity", "external_force", "dt", "half_dt", "sphere_count", "wall_count",
+    "names": ["gravity", "external_force", "boundary_offset", "boundary_offset_low",
+              "boundary_velocity", "dt", "half_dt", "sphere_count", "wall_count",
               "material_count", "pad0", "pad1", "pad2"],
-    "formats": [(np.float32, 4), (np.float32, 4), np.float32, np.float32, np.uint32,
-                np.uint32, np.uint32, np.uint32, np.uint32, np.uint32],
-    "offsets": [0, 16, 32, 36, 40, 44, 48, 52, 56, 60],
-    "itemsize": 64})
+    "formats": [(np.float32, 4)] * 5 + [np.float32, np.float32, np.uint32, np.uint32, np.uint32,
+                                        np.uint32, np.uint32, np.uint32],
+    "offsets": [0, 16, 32, 48, 64, 80, 84, 88, 92, 96, 100, 104, 108],
+    "itemsize": 112})
 
 
 def float4s(rows, w=0.0):

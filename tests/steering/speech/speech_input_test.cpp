@@ -96,8 +96,8 @@ TEST(SpeechInputs, FileSpeechCutsAFileIntoUtterancesAndReportsBadFiles) {
     std::string command = "set -e; cd " + dir.string() +
                           "; i=0; for p in start pause "
                           "'select two s p h particles'; do espeak-ng -v en-us+klatt3 -s 160 "
-                          "--stdout \"$p\" | sox -q -V1 -t wav - -r 16000 -c 1 -b 16 $i.wav pad "
-                          "0.5 1; i=$((i+1)); done; sox 0.wav 1.wav 2.wav three.wav";
+                          "--stdout \"$p\" | sox -R -q -V1 -t wav - -r 16000 -c 1 -b 16 $i.wav pad "
+                          "0.5 1; i=$((i+1)); done; sox -R 0.wav 1.wav 2.wav three.wav";
     const std::filesystem::path script = dir / "speak.sh";
     std::ofstream(script) << command << "\n";
     ASSERT_EQ(std::system(("bash " + script.string()).c_str()), 0)

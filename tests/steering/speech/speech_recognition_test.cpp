@@ -91,7 +91,7 @@ std::filesystem::path speak(const std::vector<std::string>& phrases, const std::
         out << "set -e\n";
         for (std::size_t i = 0; i < phrases.size(); ++i) {
             out << "espeak-ng " << kVoice << " --stdout '" << phrases[i]
-                << "' | sox -q -V1 -t wav - -r 16000 -c 1 -b 16 " << (dir / std::to_string(i))
+                << "' | sox -R -q -V1 -t wav - -r 16000 -c 1 -b 16 " << (dir / std::to_string(i))
                 << ".wav\n";
         }
     }
