@@ -328,8 +328,17 @@ struct Viewer::Impl {
             }
             case PointerMode::MoveBoundary: {
                 const auto target = parameter_value("boundary_target");
-                if (!target || target->size() != 3) {
-                    message("move boundary: this data set has no parameter 'boundary_target'");
+                // LabSphere (thesis §7.1): the double sphere and the maze inside it are one
+                // rigid game board that the simulators do not move; the game tilts gravity.
+                const char* refusal =
+                    parameter_value("double_sphere_outer_radius")
+                        ? "move boundary: a LabSphere data set's double-sphere boundary and its "
+                          "maze stay in place (turn gravity with the camera instead)"
+                    : !target || target->size() != 3
+                        ? "move boundary: this data set has no parameter 'boundary_target'"
+                        : nullptr;
+                if (refusal) {
+                    message(refusal);
                     pointer.mode = PointerMode::None;
                     input.set_pointer_mode(false);
                     return;

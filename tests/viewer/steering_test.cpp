@@ -20,7 +20,8 @@ using namespace viper::testing;
 // A simulator whose step changes nothing: only steering commands change its data.
 class StillSimulator final : public Simulator {
   public:
-    explicit StillSimulator(bool movable_boundary = true) : Simulator("still") {
+    explicit StillSimulator(bool movable_boundary = true, bool labsphere = false)
+        : Simulator("still") {
         DataSet set = make_scene({{{0.f, 0.f, 0.f}, 0.5f}, {{2.f, 0.f, 0.f}, 0.5f}});
         add_domain(set, {-3.f, -3.f, -3.f}, {3.f, 3.f, 3.f});
         add_wall(set, {-3.f, 0.f, 0.f}, {1.f, 0.f, 0.f});
@@ -31,6 +32,8 @@ class StillSimulator final : public Simulator {
         set.parameters().add("external_force", Float3{});
         if (movable_boundary)
             set.parameters().add("boundary_target", Float3{0.5f, 0.f, 0.f});
+        if (labsphere)
+            set.parameters().add("double_sphere_outer_radius", 3.f);
         data_sets().add(std::move(set));
         control_sequence().register_step("nothing", [] {});
         control_sequence().program({"nothing"});
@@ -187,6 +190,16 @@ TEST(SteeringViewer, MoveBoundaryNamesWhyADataSetsWallsCannotMove) {
     EXPECT_NE(log.find("move boundary: this data set has no parameter 'boundary_target'"),
               std::string::npos)
         << log;
+
+    StillSimulator game(true, true);
+    ::testing::internal::CaptureStderr();
+    run(game, {saying("move boundary"), moved, {}, {}});
+    const std::string game_log = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(game_log.find("move boundary: a LabSphere data set's double-sphere boundary and "
+                            "its maze stay in place"),
+              std::string::npos)
+        << game_log;
+    EXPECT_EQ(game.parameter("boundary_target"), (std::vector<float>{0.5f, 0, 0}));
 }
 
 // The world gravity that looks like `g` looked from `from`, seen from `to` (§6.4, figure 24).
