@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 
 #include "libcompute/runtime/data/parameters.hpp"
+#include "libcompute/simulators/dem/dem_data.hpp"
 
 namespace viper {
 
@@ -24,12 +24,6 @@ std::array<double, 3> components(const Float3& v) {
 
 Float3 to_float3(const std::array<double, 3>& v) {
     return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
-}
-
-std::string text(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", value);
-    return buffer;
 }
 
 }  // namespace
@@ -82,25 +76,21 @@ void write_moving_boundary(Parameters& parameters, const MovingBoundary& boundar
     write(kVelocity, boundary.velocity);
 }
 
+// The texts are the data set validators' own (dem_data.hpp).
 ParameterProblem moving_boundary_problem(const Parameters& parameters) {
-    for (const char* name : {kTarget, kOffset, kOffsetLow, kVelocity}) {
-        if (!parameters.has(name))
-            continue;
-        const auto v = components(parameters.as<Float3>(name));
-        if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
-            return {name, "must be finite (got [" + text(v[0]) + ", " + text(v[1]) + ", " +
-                              text(v[2]) + "])"};
-    }
-    if (parameters.has(kResponseTime)) {
-        const double tau = parameters.as<float>(kResponseTime);
-        if (!(tau > 0 && std::isfinite(tau)))
-            return {kResponseTime, "must be > 0 (got " + text(tau) + ")"};
-    }
-    if (parameters.has(kMaxSpeed)) {
-        const double speed = parameters.as<float>(kMaxSpeed);
-        if (!(speed >= 0 && std::isfinite(speed)))
-            return {kMaxSpeed, "must be >= 0 (got " + text(speed) + ")"};
-    }
+    for (const char* name : {kTarget, kOffset, kOffsetLow, kVelocity})
+        if (parameters.has(name))
+            if (auto problem = dem::finite_problem(components(parameters.as<Float3>(name)));
+                !problem.empty())
+                return {name, std::move(problem)};
+    if (parameters.has(kResponseTime))
+        if (auto problem = dem::positive_problem(parameters.as<float>(kResponseTime));
+            !problem.empty())
+            return {kResponseTime, std::move(problem)};
+    if (parameters.has(kMaxSpeed))
+        if (auto problem = dem::non_negative_problem(parameters.as<float>(kMaxSpeed));
+            !problem.empty())
+            return {kMaxSpeed, std::move(problem)};
     return {};
 }
 
