@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstddef>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "libcompute/simulators/dem/dem_data.hpp"
 
@@ -21,7 +23,9 @@ inline const dem::Material kMaterial{1000.f, 1e7f, 2e4f, 2e4f, 0.5f};
 // gravity, with random velocities |v_i| <= speed·√3/2 (seeded).
 //   dense:    spacing 1.0, speed 0: ~4.3 contacts per sphere after settling, no rebuilds
 //   agitated: spacing 1.05, speed 2: ~0.2 contacts per sphere, regular rebuilds
-inline DataSets lattice_scene(std::size_t n, double spacing, double speed) {
+// shuffled: the same spheres stored in a random (seeded) order, as a user's scene is: spheres
+// placed at random, read from a file or added by commands.
+inline DataSets lattice_scene(std::size_t n, double spacing, double speed, bool shuffled = false) {
     const auto side = static_cast<std::size_t>(std::ceil(std::cbrt(double(n))));
     dem::StepParameters parameters;
     parameters.dt = kDt;
@@ -34,16 +38,22 @@ inline DataSets lattice_scene(std::size_t n, double spacing, double speed) {
     dem::add_box_walls(set, {0, 0, 0}, {extent, extent, extent});
     std::mt19937_64 random(1);
     auto uniform = [&] { return double(random() >> 11) * 0x1.0p-53 - 0.5; };
-    std::size_t placed = 0;
-    for (std::size_t z = 0; z < side && placed < n; ++z)
-        for (std::size_t y = 0; y < side && placed < n; ++y)
-            for (std::size_t x = 0; x < side && placed < n; ++x, ++placed) {
+    std::vector<dem::Sphere> spheres;
+    spheres.reserve(n);
+    for (std::size_t z = 0; z < side && spheres.size() < n; ++z)
+        for (std::size_t y = 0; y < side && spheres.size() < n; ++y)
+            for (std::size_t x = 0; x < side && spheres.size() < n; ++x) {
                 dem::Sphere s;
                 s.position = {(double(x) + 0.5) * spacing, (double(y) + 0.5) * spacing,
                               (double(z) + 0.5) * spacing};
                 s.velocity = {speed * uniform(), speed * uniform(), speed * uniform()};
-                dem::add_sphere(set, s);
+                spheres.push_back(s);
             }
+    if (shuffled)  // Fisher–Yates with our own index mapping: the same order everywhere
+        for (std::size_t i = spheres.size() - 1; i > 0; --i)
+            std::swap(spheres[i], spheres[random() % (i + 1)]);
+    for (const auto& s : spheres)
+        dem::add_sphere(set, s);
     return sets;
 }
 

@@ -6,9 +6,13 @@
 //   dense:    simple-cubic lattice of touching spheres (R = 0.5, spacing 1.0), ~4.3 contacts per
 //             sphere after settling, under gravity in a box of walls, no neighbour rebuilds needed
 //   agitated: spacing 1.05, fast random velocities, ~0.2 contacts per sphere
-// Programs: dense/agitated run the thesis program (the reference path), dense_fast/agitated_fast
-// the fast program (one vectorised kernel per step, dem_fast_step.hpp). Compare them as a ratio
-// within one run: the machine is shared and absolute timings are noisy.
+//   *_shuffled: the same lattice stored in random memory order (a user's scene: placed at random,
+//             read from a file, added by commands)
+//   pour:     the embedded default scene (25 000 spheres placed at random, poured into a box),
+//             its first 2020 steps
+// Programs: dense/agitated/pour run the thesis program (the reference path),
+// dense_fast/agitated_fast the fast program (one vectorised kernel per step, dem_fast_step.hpp).
+// Compare them as a ratio within one run: the machine is shared and absolute timings are noisy.
 //   dense_fast_moving: dense_fast with the boundary in motion (thesis §6.4 "move boundary"): the
 //             walls pulled up toward +R at up to 0.5 m/s, so every step moves them and the wall
 //             lists are rebuilt each skin/2 of travel; its ratio to dense_fast is what a moving
@@ -20,6 +24,7 @@
 #include "bench_scenes.hpp"
 #include "libcompute/runtime/opencl/kernel_manager.hpp"
 #include "libcompute/simulators/dem/dem_simulator.hpp"
+#include "libcompute/simulators/scene/scene.hpp"
 
 namespace viper::dem {
 namespace {
@@ -30,19 +35,11 @@ namespace {
 // spin up).
 constexpr int kIterations = 200;
 
-void run(benchmark::State& state, double spacing, double speed, const char* program = "thesis",
-         bool moving_boundary = false) {
+void run_scene(benchmark::State& state, DataSets scene, const char* program) {
     ComputeContext context({.device = "", .profiling = true});
-    const auto n = static_cast<std::size_t>(state.range(0));
+    const std::size_t n = scene.active().group(kSpheres).size();
     DemOptions options;
     options.program = program;
-    DataSets scene = bench::lattice_scene(n, spacing, speed);
-    if (moving_boundary) {
-        auto& parameters = scene.active().parameters();
-        parameters.set("boundary_target", Float3{0.f, 0.5f, 0.f});
-        parameters.set("boundary_response_time", 0.5f);
-        parameters.set("boundary_max_speed", 0.5f);
-    }
     DemSimulator simulator(context, std::move(scene), options);
     bench::warm_up(simulator, context);
     const std::uint64_t steps = bench::timed_steps(state, simulator, context);
@@ -51,9 +48,23 @@ void run(benchmark::State& state, double spacing, double speed, const char* prog
         // Share of groups whose neighbours are vector loads (spheres in spatial order).
         const auto groups = fast->group_counts();
         state.counters["ordered_groups"] = double(groups.ordered) / double(groups.groups);
+        state.counters["ranked_groups"] = double(groups.ranked) / double(groups.groups);
     }
     state.counters["max_neighbours"] = simulator.broadphase().stats().max_neighbours;
     state.counters["neighbour_builds"] = double(simulator.neighbour_builds());
+}
+
+void run(benchmark::State& state, double spacing, double speed, const char* program = "thesis",
+         bool moving_boundary = false, bool shuffled = false) {
+    DataSets scene =
+        bench::lattice_scene(static_cast<std::size_t>(state.range(0)), spacing, speed, shuffled);
+    if (moving_boundary) {
+        auto& parameters = scene.active().parameters();
+        parameters.set("boundary_target", Float3{0.f, 0.5f, 0.f});
+        parameters.set("boundary_response_time", 0.5f);
+        parameters.set("boundary_max_speed", 0.5f);
+    }
+    run_scene(state, std::move(scene), program);
 }
 
 void dense(benchmark::State& state) {
@@ -71,6 +82,26 @@ void agitated_fast(benchmark::State& state) {
 void dense_fast_moving(benchmark::State& state) {
     run(state, 1.0, 0.0, "fast", true);
 }
+void dense_shuffled(benchmark::State& state) {
+    run(state, 1.0, 0.0, "thesis", false, true);
+}
+void dense_shuffled_fast(benchmark::State& state) {
+    run(state, 1.0, 0.0, "fast", false, true);
+}
+void agitated_shuffled(benchmark::State& state) {
+    run(state, 1.05, 2.0, "thesis", false, true);
+}
+void agitated_shuffled_fast(benchmark::State& state) {
+    run(state, 1.05, 2.0, "fast", false, true);
+}
+// The embedded default scene (viper run without a scene): 25 000 spheres placed at random,
+// poured into a box; the first 2020 steps of its fall.
+void pour(benchmark::State& state) {
+    run_scene(state, scene::load_default_scene().data_sets, "thesis");
+}
+void pour_fast(benchmark::State& state) {
+    run_scene(state, scene::load_default_scene().data_sets, "fast");
+}
 
 // The sizes of issue 3 and a fixed number of iterations (see kIterations).
 void sizes(benchmark::internal::Benchmark* b) {
@@ -79,11 +110,23 @@ void sizes(benchmark::internal::Benchmark* b) {
     b->Iterations(kIterations)->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
+// The default scene's sphere count (the argument only names it).
+void default_scene_size(benchmark::internal::Benchmark* b) {
+    b->Arg(scene::kDefaultSceneSpheres)->Iterations(kIterations);
+    b->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
 BENCHMARK(dense)->Apply(sizes);
 BENCHMARK(agitated)->Apply(sizes);
 BENCHMARK(dense_fast)->Apply(sizes);
 BENCHMARK(dense_fast_moving)->Apply(sizes);
 BENCHMARK(agitated_fast)->Apply(sizes);
+BENCHMARK(dense_shuffled)->Apply(sizes);
+BENCHMARK(dense_shuffled_fast)->Apply(sizes);
+BENCHMARK(agitated_shuffled)->Apply(sizes);
+BENCHMARK(agitated_shuffled_fast)->Apply(sizes);
+BENCHMARK(pour)->Apply(default_scene_size);
+BENCHMARK(pour_fast)->Apply(default_scene_size);
 
 }  // namespace
 }  // namespace viper::dem

@@ -28,13 +28,25 @@
  * group). Walls are a short per-group list (walls a lane can reach before the next rebuild),
  * made with the neighbour lists, so the six walls of a box cost nothing inside.
  *
- * dem_fast_enter converts the data model's float4 arrays (state after step n) into P(n+1);
- * dem_fast_leave converts P(n+1) and the result back (state after step n+1);
- * dem_fast_prepare_lists writes the positions the broad phase reads and the group wall lists.
+ * Spatial order: the state is stored by *slot*, not by sphere id. At each list build the spheres
+ * are re-sorted into the row order of a fine grid (cells a little under a diameter), so a group
+ * holds neighbouring spheres and its neighbours lie in a few nearby places of memory, whatever
+ * order the data model keeps them in. ids[slot] is the sphere in a slot and slots[id] its slot;
+ * the broad phase still sees the spheres by id, and each slot's list is the broad phase's list
+ * of its sphere with the entries replaced by their slots, in the same order (ascending id): a
+ * lane still sums its contacts in the thesis program's order, so the bits do not change.
+ *
+ * dem_fast_enter converts the data model's float4 arrays (state after step n) into P(n+1), in
+ * the data model's order (slot = id); dem_fast_leave converts P(n+1) and the result back (state
+ * after step n+1) to the spheres' ids. At a list build: dem_fast_list_positions writes the
+ * positions the broad phase reads, dem_fast_order_keys and a radix sort give the new order,
+ * dem_fast_reorder moves the state into it, dem_fast_slot_lists translates the lists, and
+ * dem_fast_prepare_lists writes the positions of the build and the group wall lists.
  * Layout: see AT() below; padding lanes have zero radius, zero dt/2m and never touch anything.
  * Host driver: libcompute/simulators/dem/dem_fast_step.hpp. Reference: the thesis program
  * (dem.cl, velocity_verlet.cl) and libcompute/simulators/dem/dem_reference.hpp.
  */
+#include "broadphase/grid_cells.h"
 #include "common/compensated.h" /* also sets FP_CONTRACT OFF */
 #include "common/quaternion.h"
 #include "common/viper_shared.h"
@@ -71,8 +83,17 @@ enum { B_HX, B_HY, B_HZ, B_LX, B_LY, B_LZ, B_TRAVEL, BUILT_ARRAYS };
 #define AT(a, i) ((size_t)(a)*pitch + (size_t)(VW + (int)(i)))
 #define LOADV(buffer, array) VLOAD((buffer) + AT(array, first))
 #define STOREV(value, buffer, array) VSTORE((value), (buffer) + AT(array, first))
-/* group_offsets[g]: count of offset entries, or GATHER_LISTS: use the per-lane lists */
+/* The offset list of group g at group_offsets + g * group_stride (dem_fast_group_offsets):
+ *   [0] the count of entries, or GATHER_LISTS: the step uses the per-lane lists;
+ *   [1] 0: every lane's list ascends in slots, so contacts are added as they come; else K, the
+ *       longest list: the step keeps K ranked accumulators (see RANKED_MAX);
+ *   then per entry (ENTRY_UINTS): the offset d, the bits of the lanes that list j = i + d, and
+ *   per lane the place (rank) of j in that lane's list. */
 #define GATHER_LISTS 0xFFFFFFFFu
+#define ENTRY_UINTS (2 + VW)
+/* Lists of at most RANKED_MAX entries may be summed through ranked accumulators; a group with a
+ * longer list whose lists do not ascend in slots uses the per-lane lists. */
+#define RANKED_MAX 16
 
 /* One contact per lane: the operands of contact_model.h's add_contact. */
 typedef struct {
@@ -83,9 +104,13 @@ typedef struct {
     vint active;                /* the lanes it is added to */
 } lanes_contact;
 
-/* contact_model.h's add_contact, per lane, for the lanes in c->active (others unchanged). */
-static inline void add_contacts(const lanes_contact* c, const vfloat* radius, vfloat* fx,
-                                vfloat* fy, vfloat* fz, vfloat* tx, vfloat* ty, vfloat* tz) {
+/* What one contact adds to F and takes from T, per lane (contact_model.h's add_contact). */
+typedef struct {
+    vfloat fx, fy, fz; /* F += normal_force n + tangential */
+    vfloat tx, ty, tz; /* T -= R_i n x tangential */
+} lanes_terms;
+
+static inline void contact_terms(const lanes_contact* c, const vfloat* radius, lanes_terms* t) {
     const vfloat nx = c->nx, ny = c->ny, nz = c->nz, overlap = c->overlap;
     const vfloat vx = c->vx, vy = c->vy, vz = c->vz, lx = c->lx, ly = c->ly, lz = c->lz;
     const vfloat kn = c->kn, cn = c->cn, ct = c->ct, mu = c->mu, radius_i = *radius;
@@ -109,13 +134,34 @@ static inline void add_contacts(const lanes_contact* c, const vfloat* radius, vf
         gy = slipping ? scale * sy : (vfloat)(0.0f);
         gz = slipping ? scale * sz : (vfloat)(0.0f);
     }
-    *fx = active ? *fx + (normal_force * nx + gx) : *fx;
-    *fy = active ? *fy + (normal_force * ny + gy) : *fy;
-    *fz = active ? *fz + (normal_force * nz + gz) : *fz;
-    /* torque -= R_i n x tangential */
-    *tx = active ? *tx - radius_i * (ny * gz - nz * gy) : *tx;
-    *ty = active ? *ty - radius_i * (nz * gx - nx * gz) : *ty;
-    *tz = active ? *tz - radius_i * (nx * gy - ny * gx) : *tz;
+    t->fx = normal_force * nx + gx;
+    t->fy = normal_force * ny + gy;
+    t->fz = normal_force * nz + gz;
+    t->tx = radius_i * (ny * gz - nz * gy);
+    t->ty = radius_i * (nz * gx - nx * gz);
+    t->tz = radius_i * (nx * gy - ny * gx);
+}
+
+/* F, T and the largest overlap ratio of a group's lanes, summed over their contacts. */
+typedef struct {
+    vfloat fx, fy, fz, tx, ty, tz, worst;
+} lanes_sums;
+
+/* contact_model.h's add_contact, per lane, for the lanes in `active` (others unchanged). */
+static inline void add_terms(const lanes_terms* t, const vint* lanes, lanes_sums* sums) {
+    const vint active = *lanes;
+    sums->fx = active ? sums->fx + t->fx : sums->fx;
+    sums->fy = active ? sums->fy + t->fy : sums->fy;
+    sums->fz = active ? sums->fz + t->fz : sums->fz;
+    sums->tx = active ? sums->tx - t->tx : sums->tx;
+    sums->ty = active ? sums->ty - t->ty : sums->ty;
+    sums->tz = active ? sums->tz - t->tz : sums->tz;
+}
+
+static inline void add_contacts(const lanes_contact* c, const vfloat* radius, lanes_sums* sums) {
+    lanes_terms terms;
+    contact_terms(c, radius, &terms);
+    add_terms(&terms, &c->active, sums);
 }
 
 /* P(n+1) of sphere i from the data model's state after step n (docs/dem.md step 1, exactly as
@@ -128,10 +174,13 @@ __kernel void dem_fast_enter(__global const float4* position, __global const flo
                              __global const float4* torque, __global const float* mass,
                              __global const float* radius, __global float* state,
                              __global float* orientations, __global float* properties,
-                             const float dt, const uint count, const uint pitch) {
+                             __global uint* ids, __global uint* slots, const float dt,
+                             const uint count, const uint pitch) {
     const uint i = get_global_id(0);
     if (i >= pitch - 2 * VW)
         return;
+    ids[i] = i; /* the data model's order; the first list build sorts */
+    slots[i] = i;
     float4 hi = (float4)(0.0f), lo = (float4)(0.0f), v = (float4)(0.0f), w = (float4)(0.0f);
     float4 q = (float4)(0.0f, 0.0f, 0.0f, 1.0f);
     float r = 0.0f, m = 1.0f, half_dt_over_mass = 0.0f, half_dt_over_inertia = 0.0f;
@@ -169,11 +218,12 @@ __kernel void dem_fast_leave(__global const float* state, __global const float* 
                              __global float4* position, __global float4* position_low,
                              __global float4* velocity, __global float4* angular_velocity,
                              __global float4* orientation, __global float4* force,
-                             __global float4* torque, __global float* max_overlap, const uint count,
-                             const uint pitch) {
-    const uint i = get_global_id(0);
+                             __global float4* torque, __global float* max_overlap,
+                             __global const uint* ids, const uint count, const uint pitch) {
+    const uint i = get_global_id(0); /* the slot; the data model's index is ids[i] */
     if (i >= count)
         return;
+    const uint id = ids[i];
 #define S(a) state[AT(a, i)]
 #define R(a) result[AT(a, i)]
     const float4 f = (float4)(R(R_FX), R(R_FY), R(R_FZ), 0.0f);
@@ -182,29 +232,98 @@ __kernel void dem_fast_leave(__global const float* state, __global const float* 
         (float4)(S(S_VX), S(S_VY), S(S_VZ), 0.0f) + properties[AT(P_HALF_DT_OVER_MASS, i)] * f;
     const float4 w =
         (float4)(S(S_WX), S(S_WY), S(S_WZ), 0.0f) + properties[AT(P_HALF_DT_OVER_INERTIA, i)] * t;
-    position[i] = (float4)(S(S_HX), S(S_HY), S(S_HZ), 0.0f);
-    position_low[i] = (float4)(S(S_LX), S(S_LY), S(S_LZ), 0.0f);
-    velocity[i] = (float4)(v.xyz, 0.0f);
-    angular_velocity[i] = (float4)(w.xyz, 0.0f);
-    orientation[i] = (float4)(orientations[AT(O_QX, i)], orientations[AT(O_QY, i)],
-                              orientations[AT(O_QZ, i)], orientations[AT(O_QW, i)]);
-    force[i] = f;
-    torque[i] = t;
-    max_overlap[i] = R(R_MAX_OVERLAP);
+    position[id] = (float4)(S(S_HX), S(S_HY), S(S_HZ), 0.0f);
+    position_low[id] = (float4)(S(S_LX), S(S_LY), S(S_LZ), 0.0f);
+    velocity[id] = (float4)(v.xyz, 0.0f);
+    angular_velocity[id] = (float4)(w.xyz, 0.0f);
+    orientation[id] = (float4)(orientations[AT(O_QX, i)], orientations[AT(O_QY, i)],
+                               orientations[AT(O_QZ, i)], orientations[AT(O_QW, i)]);
+    force[id] = f;
+    torque[id] = t;
+    max_overlap[id] = R(R_MAX_OVERLAP);
 #undef S
 #undef R
 }
 
-/* At a neighbour-list build, per group g of VW spheres:
- * - the positions the broad phase reads (float4 pairs) and those of the build (skin rule);
+/* At a neighbour-list build, per slot s: the position the broad phase reads (float4 pairs), at
+ * the sphere's id. */
+__kernel void dem_fast_list_positions(__global const float* state, __global const uint* ids,
+                                      __global float4* position, __global float4* position_low,
+                                      const uint count, const uint pitch) {
+    const uint i = get_global_id(0);
+    if (i >= count)
+        return;
+    const uint id = ids[i];
+    position[id] = (float4)(state[AT(S_HX, i)], state[AT(S_HY, i)], state[AT(S_HZ, i)], 0.0f);
+    position_low[id] = (float4)(state[AT(S_LX, i)], state[AT(S_LY, i)], state[AT(S_LZ, i)], 0.0f);
+}
+
+/* The sort keys of the spatial order, per sphere id: the index of its cell in the row order
+ * (x fastest) of the host's fine grid, whose cells are a little smaller than a diameter, so a
+ * dense packing has about one sphere per cell and a lattice keeps its rows. The stable sort of
+ * (key, id) leaves spheres of one cell in ascending id. */
+__kernel void dem_fast_order_keys(__global const float4* position, const vp_grid_params grid,
+                                  __global uint* keys, __global uint* values, const uint count) {
+    const uint i = get_global_id(0);
+    if (i >= count)
+        return;
+    keys[i] = grid_cell_index(grid_cell_of(position[i], &grid), &grid);
+    values[i] = i;
+}
+
+/* The state in the new order: slot s takes the sphere sorted[s] from its slot before the sort
+ * (slots[sorted[s]]), reading one copy of each buffer and writing the other; then ids and slots
+ * describe the new order. Each work-item reads and writes only slots[sorted[s]]: no races. */
+__kernel void dem_fast_reorder(__global const float* state, __global float* next_state,
+                               __global const float* orientations,
+                               __global float* next_orientations, __global const float* properties,
+                               __global float* next_properties, __global const uint* material,
+                               __global uint* next_material, __global const uint* sorted,
+                               __global uint* ids, __global uint* slots, const uint count,
+                               const uint pitch) {
+    const uint s = get_global_id(0);
+    if (s >= count)
+        return;
+    const uint id = sorted[s];
+    const uint from = slots[id];
+    for (int a = 0; a < STATE_ARRAYS; ++a)
+        next_state[AT(a, s)] = state[AT(a, from)];
+    for (int a = 0; a < ORIENTATION_ARRAYS; ++a)
+        next_orientations[AT(a, s)] = orientations[AT(a, from)];
+    for (int a = 0; a < PROPERTY_ARRAYS; ++a)
+        next_properties[AT(a, s)] = properties[AT(a, from)];
+    next_material[VW + s] = material[VW + from];
+    ids[s] = id;
+    slots[id] = s;
+}
+
+/* The neighbour list of each slot: its sphere's list from the broad phase (ascending id, the
+ * thesis program's summation order) with every entry replaced by that sphere's slot. */
+__kernel void dem_fast_slot_lists(__global const uint* counts, __global const uint* neighbours,
+                                  const uint capacity, __global const uint* ids,
+                                  __global const uint* slots, __global uint* slot_counts,
+                                  __global uint* slot_neighbours, const uint count) {
+    const uint s = get_global_id(0);
+    if (s >= count)
+        return;
+    const uint id = ids[s];
+    const uint n = counts[id];
+    slot_counts[s] = n;
+    __global const uint* from = neighbours + (size_t)id * capacity;
+    __global uint* to = slot_neighbours + (size_t)s * capacity;
+    for (uint k = 0; k < min(n, capacity); ++k)
+        to[k] = slots[from[k]];
+}
+
+/* At a neighbour-list build, after the re-sort, per group g of VW slots:
+ * - the positions of the build (skin rule);
  * - the group's wall list: the walls (displaced by the moving boundary's `boundary_offset`)
  *   some lane is closer to than R + skin; with the rebuild at a displacement of skin/2 of a
  *   sphere or of the boundary (the host's rule) no other wall can touch a lane before the next
  *   build.
  *   group_walls[g * (wall_count + 1)] is the count, the indices follow in ascending order.
- * Positions only: the broad phase runs after this kernel. */
+ * Positions only. */
 __kernel void dem_fast_prepare_lists(__global const float* state, __global const float* properties,
-                                     __global float4* position, __global float4* position_low,
                                      __global float* built, __global const float4* wall_point,
                                      __global const float4* wall_normal, __global uint* group_walls,
                                      const uint wall_count, const float4 boundary_offset,
@@ -223,12 +342,6 @@ __kernel void dem_fast_prepare_lists(__global const float* state, __global const
     STOREV(ly, built, B_LY);
     STOREV(lz, built, B_LZ);
     built[AT(B_TRAVEL, g)] = 0.0f;
-    for (uint l = 0; l < VW && first + l < count; ++l) {
-        const uint i = first + l;
-        position[i] = (float4)(state[AT(S_HX, i)], state[AT(S_HY, i)], state[AT(S_HZ, i)], 0.0f);
-        position_low[i] =
-            (float4)(state[AT(S_LX, i)], state[AT(S_LY, i)], state[AT(S_LZ, i)], 0.0f);
-    }
     const vint live = ((vuint)(first) + LANE_IDS) < (vuint)(count);
     __global uint* list = group_walls + (size_t)g * (wall_count + 1);
     uint n = 0;
@@ -243,65 +356,76 @@ __kernel void dem_fast_prepare_lists(__global const float* state, __global const
     list[0] = n;
 }
 
-/* After the broad phase, per group g: the group's offset list, the distinct d = j - i over its
- * lanes' neighbour lists in ascending order, each with the bit mask of the lanes that list
- * j = i + d. When the spheres are stored in spatial order (lattices, generated packings) a
- * group has few distinct offsets and the step loads neighbours with one contiguous vector load
- * per array instead of VW scalar loads. More than twice the longest list: GATHER_LISTS. */
+/* After the broad phase, per group g: the group's offset list (layout at GATHER_LISTS), the
+ * distinct d = j - i over its lanes' lists in ascending order, each with the lanes that list
+ * j = i + d and the place of j in each lane's list. When the spheres are stored in spatial
+ * order a group has few distinct offsets, and the step loads neighbours with one contiguous
+ * vector load per array instead of VW scalar loads. Where some lane's list (ascending id) does
+ * not ascend in slots, the step sums through ranked accumulators, which keep each lane's order.
+ * More than offsets_per_place times the longest list (vector loads that mostly load unused
+ * lanes), or a non-ascending list longer than RANKED_MAX: GATHER_LISTS. */
 __kernel void dem_fast_group_offsets(__global const uint* neighbour_counts,
                                      __global const uint* neighbours, const uint neighbour_capacity,
                                      __global uint* group_offsets, const uint offset_capacity,
+                                     const uint offsets_per_place, const uint group_stride,
                                      const uint count, const uint pitch) {
     const uint g = get_global_id(0);
     if (g * VW >= pitch - 2 * VW)
         return;
     const uint first = g * VW;
-    uint next[VW], end[VW];
+    uint end[VW];
+    int last_rank[VW];
     uint longest = 0;
     for (uint l = 0; l < VW; ++l) {
-        next[l] = 0;
         end[l] = first + l < count ? min(neighbour_counts[first + l], neighbour_capacity) : 0;
         longest = max(longest, end[l]);
+        last_rank[l] = -1;
     }
-    /* A vector load per offset pays when there are not many more offsets than list entries of
-     * one lane; per-lane gathers cost about VW/4 vector loads each (measured on PoCL). */
-    const uint capacity = min(offset_capacity, 2 * longest);
-    /* entries: [0] count, then (offset, lane bits) pairs */
-    __global uint* entries = group_offsets + (size_t)g * (1 + 2 * offset_capacity);
+    const uint capacity = min(offset_capacity, offsets_per_place * longest);
+    __global uint* header = group_offsets + (size_t)g * group_stride;
+    __global uint* entries = header + 2;
     uint n = 0;
+    int ascending = 1;
+    long previous = LONG_MIN; /* entries strictly above the last one emitted */
     for (;;) {
-        int best = INT_MAX;
-        int any_left = 0;
+        long best = LONG_MAX;
         for (uint l = 0; l < VW; ++l) {
-            if (next[l] >= end[l])
-                continue;
             const uint i = first + l;
-            const int d = (int)neighbours[(size_t)i * neighbour_capacity + next[l]] - (int)i;
-            best = min(best, d);
-            any_left = 1;
+            for (uint k = 0; k < end[l]; ++k) {
+                const long d = (long)neighbours[(size_t)i * neighbour_capacity + k] - (long)i;
+                if (d > previous && d < best)
+                    best = d;
+            }
         }
-        if (!any_left)
+        if (best == LONG_MAX)
             break;
         if (n == capacity) {
             n = GATHER_LISTS;
             break;
         }
+        __global uint* entry = entries + (size_t)n * ENTRY_UINTS;
         uint bits = 0;
         for (uint l = 0; l < VW; ++l) {
-            if (next[l] >= end[l])
-                continue;
             const uint i = first + l;
-            const int d = (int)neighbours[(size_t)i * neighbour_capacity + next[l]] - (int)i;
-            if (d == best) {
-                bits |= 1u << l;
-                ++next[l];
-            }
+            uint rank = 0;
+            for (uint k = 0; k < end[l]; ++k)
+                if ((long)neighbours[(size_t)i * neighbour_capacity + k] - (long)i == best) {
+                    bits |= 1u << l;
+                    rank = k;
+                    ascending &= (int)k > last_rank[l];
+                    last_rank[l] = (int)k;
+                }
+            entry[2 + l] = rank;
         }
-        entries[1 + 2 * n] = as_uint(best);
-        entries[2 + 2 * n] = bits;
+        entry[0] = as_uint((int)best);
+        entry[1] = bits;
+        previous = best;
         ++n;
     }
-    entries[0] = n;
+    if (n != GATHER_LISTS && !ascending && longest > RANKED_MAX)
+        n = GATHER_LISTS;
+    header[0] = n;
+    header[1] = ascending ? 0u : longest;
 }
 
 /* The state of a group's lanes that their contacts need. */
@@ -315,7 +439,25 @@ typedef struct {
     vint listed; /* the lanes whose lists have an entry there */
     vuint lanes; /* per-lane form: the neighbours' indices + VW (as AT() counts) */
     int j;       /* offset form: lane 0's neighbour */
+    vint rank;   /* ranked offset form: the place of the neighbour in each lane's list */
 } lanes_place;
+
+/* The ranked form: the terms of each lane's k-th list entry wait in waiting[k] (zero where a
+ * lane has no contact there) until the group's places are done, and are then added in
+ * ascending k, each lane's own list order. Adding a zero changes nothing: F and T start at +0,
+ * and a sum of them in round to nearest is -0 only when both terms are. */
+static inline void wait_terms(const lanes_terms* t, const vint* active, const vint* rank,
+                              uint ranks, lanes_terms* waiting) {
+    for (uint k = 0; k < ranks; ++k) {
+        const vint at = *active & (*rank == (vint)((int)k));
+        waiting[k].fx = at ? t->fx : waiting[k].fx;
+        waiting[k].fy = at ? t->fy : waiting[k].fy;
+        waiting[k].fz = at ? t->fz : waiting[k].fz;
+        waiting[k].tx = at ? t->tx : waiting[k].tx;
+        waiting[k].ty = at ? t->ty : waiting[k].ty;
+        waiting[k].tz = at ? t->tz : waiting[k].tz;
+    }
+}
 
 /* Element `array` of the group's neighbours at one list place: the offset form loads lanes
  * j .. j + VW - 1 with one vector load (j: lane 0's neighbour), the per-lane form gathers at
@@ -331,8 +473,8 @@ static inline void sphere_contacts(const lanes_state* s, const lanes_place* plac
                                    __global const float* state, __global const float* properties,
                                    __global const uint* material, uint pitch,
                                    __global const float4* pairs, int one_material,
-                                   float worst_floor, vfloat* fx, vfloat* fy, vfloat* fz,
-                                   vfloat* tx, vfloat* ty, vfloat* tz, vfloat* worst) {
+                                   float worst_floor, uint ranks, lanes_terms* waiting,
+                                   lanes_sums* sums) {
     const vint listed = place->listed;
     const vuint lanes = place->lanes;
     const int j = place->j;
@@ -354,7 +496,7 @@ static inline void sphere_contacts(const lanes_state* s, const lanes_place* plac
      * full overlap (dem.cl's gather_sphere_contacts does the same). */
     const vfloat smaller = VFMIN(s->r, rj);
     if (worst_floor < 0.0f || any_lane(touching & (overlap > worst_floor * smaller)))
-        *worst = touching ? VFMAX(*worst, overlap / smaller) : *worst;
+        sums->worst = touching ? VFMAX(sums->worst, overlap / smaller) : sums->worst;
     const vint active = touching & (distance != 0.0f);
     if (!any_lane(active))
         return; /* no lane has a contact force with this neighbour */
@@ -384,7 +526,12 @@ static inline void sphere_contacts(const lanes_state* s, const lanes_place* plac
                                    ct,
                                    mu,
                                    active};
-    add_contacts(&contact, &s->r, fx, fy, fz, tx, ty, tz);
+    lanes_terms terms;
+    contact_terms(&contact, &s->r, &terms);
+    if (ranks == 0)
+        add_terms(&terms, &active, sums);
+    else
+        wait_terms(&terms, &active, &place->rank, ranks, waiting);
 }
 #undef NEIGHBOUR
 
@@ -394,14 +541,15 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
                             __global float* orientations, __global const float* properties,
                             __global const uint* material, __global const uint* neighbour_counts,
                             __global const uint* neighbours, const uint neighbour_capacity,
-                            __global const uint* group_offsets, const uint offset_capacity,
+                            __global const uint* group_offsets, const uint group_stride,
                             __global const float4* wall_point, __global const float4* wall_normal,
                             __global const uint* wall_material, __global const uint* group_walls,
                             __global const float4* pairs, __global float* result,
-                            __global float* built, __global uint* statuses, const uint slot,
-                            const vp_dem_params params, const float4 domain_min,
-                            const float4 domain_max, const float max_overlap_ratio,
-                            const float half_skin, const uint pitch, const int forces_only) {
+                            __global float* built, __global uint* statuses,
+                            __global const uint* ids, const uint slot, const vp_dem_params params,
+                            const float4 domain_min, const float4 domain_max,
+                            const float max_overlap_ratio, const float half_skin, const uint pitch,
+                            const int forces_only) {
     const uint g = get_global_id(0);
     if (g * VW >= pitch - 2 * VW)
         return;
@@ -427,9 +575,8 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
     s.sx = s.r * wx, s.sy = s.r * wy, s.sz = s.r * wz;
     s.pair_row = VLOAD_U(material + VW + first) * params.material_count;
 
-    vfloat fx = (vfloat)(0.0f), fy = (vfloat)(0.0f), fz = (vfloat)(0.0f);
-    vfloat tx = (vfloat)(0.0f), ty = (vfloat)(0.0f), tz = (vfloat)(0.0f);
-    vfloat worst = (vfloat)(0.0f);
+    lanes_sums sums;
+    sums.fx = sums.fy = sums.fz = sums.tx = sums.ty = sums.tz = sums.worst = (vfloat)(0.0f);
     /* max_overlap = max(xi / min(R_i, R_j)) is stored only by forces_only; a step needs it
      * only for the guard worst > max_overlap_ratio. fl(xi / R) > ratio needs xi > ratio R
      * (rounding is monotone), hence xi > fl(fl(0.999 ratio) R) (radii far above the float
@@ -439,12 +586,17 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
     const float worst_floor = forces_only ? -1.0f : 0.999f * max_overlap_ratio;
 
     /* ---- sphere contacts, each lane in the order of its own list (ascending j) ---- */
-    __global const uint* offsets = group_offsets + (size_t)g * (1 + 2 * offset_capacity);
+    __global const uint* offsets = group_offsets + (size_t)g * group_stride;
     const uint offset_count = offsets[0];
     /* Spatially ordered groups: neighbours i + d for all lanes, one vector load per array.
      * Otherwise lane l takes the k-th entry of its own list. One loop for both forms, so that
      * sphere_contacts has one call site. */
     const int ordered = offset_count != GATHER_LISTS;
+    const uint ranks = ordered ? offsets[1] : 0;
+    lanes_terms waiting[RANKED_MAX];
+    for (uint k = 0; k < ranks; ++k)
+        waiting[k].fx = waiting[k].fy = waiting[k].fz = waiting[k].tx = waiting[k].ty =
+            waiting[k].tz = (vfloat)(0.0f);
     vuint counts = (vuint)(0), row = (vuint)(0);
     uint places = ordered ? offset_count : 0;
     if (!ordered) {
@@ -458,17 +610,24 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
         lanes_place place;
         place.j = 0;
         place.lanes = (vuint)(0);
+        place.rank = (vint)(0);
         if (ordered) {
-            place.j = (int)first + as_int(offsets[1 + 2 * e]); /* lane 0's, >= 1 - VW */
-            place.listed = (((vuint)(offsets[2 + 2 * e]) >> LANE_IDS) & 1u) != 0u;
+            __global const uint* entry = offsets + 2 + (size_t)e * ENTRY_UINTS;
+            place.j = (int)first + as_int(entry[0]); /* lane 0's, >= 1 - VW */
+            place.listed = (((vuint)(entry[1]) >> LANE_IDS) & 1u) != 0u;
+            if (ranks != 0)
+                place.rank = as_vint(VLOAD_U(entry + 2));
         } else {
             place.listed = (vuint)(e) < counts;
             const vuint entry = place.listed ? row + e : (vuint)(0);
             place.lanes = (place.listed ? GATHER_U(neighbours, entry) : self) + VW;
         }
         sphere_contacts(&s, &place, ordered, state, properties, material, pitch, pairs,
-                        one_material, worst_floor, &fx, &fy, &fz, &tx, &ty, &tz, &worst);
+                        one_material, worst_floor, ranks, waiting, &sums);
     }
+    const vint every_lane = (vint)(-1);
+    for (uint k = 0; k < ranks; ++k)
+        add_terms(&waiting[k], &every_lane, &sums);
 
     /* ---- walls of this group (ascending): each wall's data is the same for all lanes ---- */
     __global const uint* walls = group_walls + (size_t)g * (params.wall_count + 1);
@@ -511,10 +670,12 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
                                        ct,
                                        mu,
                                        active};
-        add_contacts(&contact, &s.r, &fx, &fy, &fz, &tx, &ty, &tz);
+        add_contacts(&contact, &s.r, &sums);
         if (worst_floor < 0.0f || any_lane(active & (overlap > worst_floor * s.r)))
-            worst = active ? VFMAX(worst, overlap / s.r) : worst;
+            sums.worst = active ? VFMAX(sums.worst, overlap / s.r) : sums.worst;
     }
+    vfloat fx = sums.fx, fy = sums.fy, fz = sums.fz;
+    const vfloat tx = sums.tx, ty = sums.ty, tz = sums.tz, worst = sums.worst;
 
     /* ---- m g + F_ext, then the closing half kick of step n+1 ---- */
     const vfloat m = LOADV(properties, P_MASS);
@@ -551,7 +712,7 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
             for (uint l = 0; l < VW; ++l) {
                 if (!failed_lanes[l])
                     continue;
-                atomic_max(&status[0], ~(first + l));
+                atomic_max(&status[0], ~ids[first + l]); /* the lowest id wins */
                 atomic_or(&status[1], finite_lanes[l] ? 2u : 1u);
             }
         }

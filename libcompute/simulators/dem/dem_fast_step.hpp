@@ -6,13 +6,16 @@
 // ping-pong buffers (and q(n), updated in place); the data model's float4 buffers are converted at
 // enter() and written back by leave(), so commands, copy_to_host, outputs and checkpoints see
 // the data model as the thesis program leaves it. Neighbour lists come from any Broadphase, rebuilt
-// by the skin rule of kernels/broadphase/skin.cl (evaluated inside the step kernel). Reference: the
-// thesis program (DemSimulator::thesis_program()), bit for bit on PoCL.
+// by the skin rule of kernels/broadphase/skin.cl (evaluated inside the step kernel). At every
+// rebuild the device state is re-sorted into spatial order (docs/dem.md, "Spatial order"); each
+// sphere still sums its contacts in ascending id. Reference: the thesis program
+// (DemSimulator::thesis_program()), bit for bit on PoCL, in either order.
 #pragma once
 
 #include <cstdint>
 
 #include "broadphase/broadphase.hpp"
+#include "broadphase/radix_sort.hpp"
 #include "kernels/common/viper_shared.h"
 #include "libcompute/runtime/opencl/context.hpp"
 
@@ -26,6 +29,7 @@ struct DemFastBinding {
     BufferId wall_point, wall_normal, wall_material, pair_table;
     BroadphaseSettings settings;
     bool rebuild_every_step = false;  // else by the displacement rule (skin/2)
+    bool spatial_order = true;        // re-sort the device state at every list build
 };
 
 // What the guards and the skin rule found in one step (dem_check's status, docs/dem.md).
@@ -68,41 +72,51 @@ class DemFastStep {
     void leave(const DemFastBinding& binding);
 
     unsigned width() const { return width_; }
-    // Groups of the last list build, and how many of them load their neighbours with vector
-    // loads (offset lists: spheres stored in spatial order) rather than per-lane gathers.
+    // Groups of the last list build, how many of them load their neighbours with vector loads
+    // (offset lists: spheres stored in spatial order) rather than per-lane gathers, and how many
+    // of those sum through ranked accumulators (some lane's list does not ascend in slots).
     // Reads the group lists back from the device (diagnostics, tests).
     struct GroupCounts {
-        std::uint32_t groups = 0, ordered = 0;
+        std::uint32_t groups = 0, ordered = 0, ranked = 0;
     };
     GroupCounts group_counts() const;
 
   private:
     void reserve(const DemFastBinding& binding);
+    void sort_spatially(const DemFastBinding& binding);
     void prepare_lists(const DemFastBinding& binding, const vp_dem_params& params,
                        Broadphase& broadphase);
     void launch_step(const DemFastBinding& binding, const vp_dem_params& params,
-                     const DemFastLimits& limits, const Broadphase& broadphase, int from,
-                     bool forces_only);
+                     const DemFastLimits& limits, int from, bool forces_only);
 
     ComputeContext& context_;
     unsigned width_;
-    KernelId enter_, exit_, prepare_, offsets_, step_;
+    KernelId enter_, exit_, list_positions_, order_keys_, reorder_, slot_lists_, prepare_, offsets_,
+        step_;
+    RadixSort sort_;
+    // The sorted arrays in pairs: the re-sort reads one and writes the other, then they swap.
     BufferId state_[2] = {kNoBuffer, kNoBuffer};
-    BufferId orientations_ = kNoBuffer, properties_ = kNoBuffer, material_ = kNoBuffer,
-             result_ = kNoBuffer;
+    BufferId orientations_[2] = {kNoBuffer, kNoBuffer}, properties_[2] = {kNoBuffer, kNoBuffer},
+             material_[2] = {kNoBuffer, kNoBuffer};
+    BufferId result_ = kNoBuffer;
+    BufferId ids_ = kNoBuffer, slots_ = kNoBuffer;  // sphere per slot, slot per sphere
+    BufferId order_keys_buffer_ = kNoBuffer, order_values_ = kNoBuffer;
+    NeighbourLists slot_neighbours_;  // the broad phase's lists, in slots
     BufferId built_ = kNoBuffer, group_walls_ = kNoBuffer, group_offsets_ = kNoBuffer;
     BufferId status_ = kNoBuffer;
     BufferId list_position_ = kNoBuffer, list_position_low_ = kNoBuffer;
     std::uint32_t groups_ = 0;           // spheres / width, rounded up
     std::uint32_t pitch_ = 0;            // floats per SoA array: (groups + 2) * width
     std::uint32_t offset_capacity_ = 0;  // entries per group offset list
+    std::uint32_t group_stride_ = 0;     // uints per group offset list
     int current_ = 0;                    // state_[current_] holds P(n+1)
+    int sorted_ = 0;                     // the orientations_, properties_, material_ in use
+    int status_slot_ = 0;                // steps alternate between two status slots
     bool entered_ = false, stepped_ = false, rebuild_ = true;
     cl_float4 boundary_at_build_{};  // the moving boundary's offset when the wall lists were made
     struct LastStep {                // what leave() needs to evaluate the last step's forces again
         vp_dem_params params{};
         DemFastLimits limits;
-        const Broadphase* broadphase = nullptr;
     } last_;
 };
 

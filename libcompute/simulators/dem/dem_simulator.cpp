@@ -506,6 +506,7 @@ DemFastBinding DemSimulator::fast_binding() const {
     // The fast step evaluates the displacement rule in its kernel at no cost, so it applies it
     // for fixed_skip too (never later than the thesis rule would, docs/dem.md).
     f.rebuild_every_step = rebuild_schedule().policy().rule == RebuildRule::every_step;
+    f.spatial_order = options_.fast_spatial_order;
     return f;
 }
 

@@ -56,6 +56,9 @@ struct DemOptions : ParticleOptions {
     std::string walls = kWalls;
     // ParticleOptions::program: "thesis" (the default), "fused" or "fast" (programs()).
     unsigned fast_step_width = 16;  // spheres per work-item of the fast program (8 or 16)
+    // The fast program re-sorts its state into spatial order at every list build (same bits;
+    // off: it keeps the data model's order, for comparisons).
+    bool fast_spatial_order = true;
 };
 
 class DemSimulator final : public ParticleSimulator {

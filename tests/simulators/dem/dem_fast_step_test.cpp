@@ -69,21 +69,23 @@ DataSets one_set(DataSet set) {
     return sets;
 }
 
-DemOptions with_program(const std::string& program, unsigned width = 16) {
+DemOptions with_program(const std::string& program, unsigned width = 16,
+                        bool spatial_order = true) {
     DemOptions options;
     options.program = program;
     options.fast_step_width = width;
+    options.fast_spatial_order = spatial_order;
     return options;
 }
 
 // Runs both programs from the same data set and compares all step attributes after each count
 // of steps in `checkpoints` (cumulative).
 void expect_same_bits(const DataSet& scene, const std::vector<int>& checkpoints,
-                      unsigned width = 16) {
+                      unsigned width = 16, bool spatial_order = true) {
     DemSimulator thesis(testing::test_context(), one_set(scene.deep_copy(scene.name())),
                         with_program("thesis"));
     DemSimulator fast(testing::test_context(), one_set(scene.deep_copy(scene.name())),
-                      with_program("fast", width));
+                      with_program("fast", width, spatial_order));
     const auto spheres = scene.group(kSpheres).size();
     int done = 0;
     for (const int steps : checkpoints) {
@@ -95,6 +97,9 @@ void expect_same_bits(const DataSet& scene, const std::vector<int>& checkpoints,
         EXPECT_EQ(fast.steps(), thesis.steps());
         EXPECT_EQ(fast.time(), thesis.time());
         EXPECT_EQ(fast.spheres_outside_domain(), thesis.spheres_outside_domain());
+        // The same rebuild decisions (the skin rule on the same positions), plus the fast
+        // program's own build when it takes over from the lists the start built for x(0).
+        EXPECT_EQ(fast.neighbour_builds(), thesis.neighbour_builds() + 1) << "after " << steps;
     }
 }
 
@@ -163,10 +168,13 @@ DataSet cubic_lattice(int n, bool several_materials = true) {
     return set;
 }
 
-// The order of the spheres in memory decides how a group loads its neighbours: spatially
-// ordered spheres (a lattice built row by row) share few offsets j - i per group and use vector
-// loads; shuffled ones use per-lane gathers. Both give the thesis program's bits.
-TEST(FastStep, OrderedAndShuffledSpheresTakeBothNeighbourPaths) {
+// The order of the spheres in memory does not decide how a group loads its neighbours: the fast
+// program re-sorts its state into spatial order at every list build, so a lattice stored in
+// random order has its groups load neighbours with vector loads as the lattice built row by row
+// does. Its lists (ascending id) then do not ascend in slots, and it sums through ranked
+// accumulators, keeping each sphere's summation order; without the re-sort it gathers lane by
+// lane. Every way gives the thesis program's bits.
+TEST(FastStep, SpheresInAnyMemoryOrderAreSortedAndKeepTheirSummationOrder) {
     const auto ordered = cubic_lattice(10);
     auto shuffled = ordered.deep_copy("shuffled");
     auto& spheres = shuffled.group(kSpheres);
@@ -184,19 +192,42 @@ TEST(FastStep, OrderedAndShuffledSpheresTakeBothNeighbourPaths) {
         a.mark_dirty(0, spheres.size());
     }
     expect_same_bits(cubic_lattice(10, false), {1, 20});  // one material: hoisted parameters
-    for (const DataSet* scene : {&ordered, static_cast<const DataSet*>(&shuffled)}) {
-        SCOPED_TRACE(scene->name());
-        expect_same_bits(*scene, {1, 20});
-        DemSimulator fast(testing::test_context(), one_set(scene->deep_copy("s")),
-                          with_program("fast"));
-        fast.run_iterations(1);
-        const auto counts = fast.fast_step_driver()->group_counts();
-        EXPECT_EQ(counts.groups, (spheres.size() + 15) / 16);
-        if (scene == &ordered)
-            EXPECT_GT(counts.ordered, counts.groups * 3 / 4);
-        else
-            EXPECT_LT(counts.ordered, counts.groups / 4);
-    }
+    const auto groups = (spheres.size() + 15) / 16;
+    for (const DataSet* scene : {&ordered, static_cast<const DataSet*>(&shuffled)})
+        for (const bool spatial_order : {true, false}) {
+            SCOPED_TRACE(scene->name() + (spatial_order ? ", re-sorted" : ", as stored"));
+            expect_same_bits(*scene, {1, 20}, 16, spatial_order);
+            DemSimulator fast(testing::test_context(), one_set(scene->deep_copy("s")),
+                              with_program("fast", 16, spatial_order));
+            fast.run_iterations(1);
+            const auto counts = fast.fast_step_driver()->group_counts();
+            EXPECT_EQ(counts.groups, groups);
+            if (scene == &shuffled && !spatial_order) {
+                EXPECT_LT(counts.ordered, groups / 4);
+                continue;
+            }
+            EXPECT_GT(counts.ordered, groups * 3 / 4);
+            if (scene == &ordered)
+                EXPECT_EQ(counts.ranked, 0u);  // the lattice's own order is the spatial one
+            else
+                EXPECT_GT(counts.ranked, groups * 3 / 4);
+        }
+}
+
+// Fast random spheres (a gas that keeps colliding, two materials, polydisperse, at 1000 m from
+// the origin) rebuild their lists every few steps: each build re-sorts the state into a new
+// order, and the bits and the rebuild decisions stay those of the thesis program.
+TEST(FastStep, EveryRebuildReSortsAndKeepsTheBits) {
+    scenarios::SceneOptions options;
+    options.count = 1500;
+    options.speed = 6.0;  // fast enough for 10 or more rebuilds in 300 steps
+    options.radius_ratio = 1.5;
+    options.offset = {1000, 1000, 1000};
+    const auto scene = scenarios::random_scene(options);
+    expect_same_bits(scene, {50, 150, 300});
+    DemSimulator fast(testing::test_context(), one_set(scene.deep_copy("s")), with_program("fast"));
+    fast.run_iterations(300);
+    EXPECT_GE(fast.neighbour_builds(), 10u);
 }
 
 TEST(FastStep, CommandsBetweenIterationsTakeEffect) {
