@@ -10,6 +10,8 @@
 //             read from a file, added by commands)
 //   pour:     the embedded default scene (25 000 spheres placed at random, poured into a box),
 //             its first 2020 steps
+//   *_unsorted: the fast program without its spatial re-sort (DemOptions::fast_spatial_order),
+//             the spheres in the data model's order: what the re-sort gains
 // Programs: dense/agitated/pour run the thesis program (the reference path),
 // dense_fast/agitated_fast the fast program (one vectorised kernel per step, dem_fast_step.hpp).
 // Compare them as a ratio within one run: the machine is shared and absolute timings are noisy.
@@ -35,11 +37,13 @@ namespace {
 // spin up).
 constexpr int kIterations = 200;
 
-void run_scene(benchmark::State& state, DataSets scene, const char* program) {
+void run_scene(benchmark::State& state, DataSets scene, const char* program,
+               bool spatial_order = true) {
     ComputeContext context({.device = "", .profiling = true});
     const std::size_t n = scene.active().group(kSpheres).size();
     DemOptions options;
     options.program = program;
+    options.fast_spatial_order = spatial_order;
     DemSimulator simulator(context, std::move(scene), options);
     bench::warm_up(simulator, context);
     const std::uint64_t steps = bench::timed_steps(state, simulator, context);
@@ -49,13 +53,15 @@ void run_scene(benchmark::State& state, DataSets scene, const char* program) {
         const auto groups = fast->group_counts();
         state.counters["ordered_groups"] = double(groups.ordered) / double(groups.groups);
         state.counters["ranked_groups"] = double(groups.ranked) / double(groups.groups);
+        state.counters["offsets_per_group"] =
+            groups.ordered ? double(groups.offsets) / double(groups.ordered) : 0.0;
     }
     state.counters["max_neighbours"] = simulator.broadphase().stats().max_neighbours;
     state.counters["neighbour_builds"] = double(simulator.neighbour_builds());
 }
 
 void run(benchmark::State& state, double spacing, double speed, const char* program = "thesis",
-         bool moving_boundary = false, bool shuffled = false) {
+         bool moving_boundary = false, bool shuffled = false, bool spatial_order = true) {
     DataSets scene =
         bench::lattice_scene(static_cast<std::size_t>(state.range(0)), spacing, speed, shuffled);
     if (moving_boundary) {
@@ -64,7 +70,7 @@ void run(benchmark::State& state, double spacing, double speed, const char* prog
         parameters.set("boundary_response_time", 0.5f);
         parameters.set("boundary_max_speed", 0.5f);
     }
-    run_scene(state, std::move(scene), program);
+    run_scene(state, std::move(scene), program, spatial_order);
 }
 
 void dense(benchmark::State& state) {
@@ -88,6 +94,9 @@ void dense_shuffled(benchmark::State& state) {
 void dense_shuffled_fast(benchmark::State& state) {
     run(state, 1.0, 0.0, "fast", false, true);
 }
+void dense_shuffled_fast_unsorted(benchmark::State& state) {
+    run(state, 1.0, 0.0, "fast", false, true, false);
+}
 void agitated_shuffled(benchmark::State& state) {
     run(state, 1.05, 2.0, "thesis", false, true);
 }
@@ -101,6 +110,9 @@ void pour(benchmark::State& state) {
 }
 void pour_fast(benchmark::State& state) {
     run_scene(state, scene::load_default_scene().data_sets, "fast");
+}
+void pour_fast_unsorted(benchmark::State& state) {
+    run_scene(state, scene::load_default_scene().data_sets, "fast", false);
 }
 
 // The sizes of issue 3 and a fixed number of iterations (see kIterations).
@@ -123,10 +135,12 @@ BENCHMARK(dense_fast_moving)->Apply(sizes);
 BENCHMARK(agitated_fast)->Apply(sizes);
 BENCHMARK(dense_shuffled)->Apply(sizes);
 BENCHMARK(dense_shuffled_fast)->Apply(sizes);
+BENCHMARK(dense_shuffled_fast_unsorted)->Apply(sizes);
 BENCHMARK(agitated_shuffled)->Apply(sizes);
 BENCHMARK(agitated_shuffled_fast)->Apply(sizes);
 BENCHMARK(pour)->Apply(default_scene_size);
 BENCHMARK(pour_fast)->Apply(default_scene_size);
+BENCHMARK(pour_fast_unsorted)->Apply(default_scene_size);
 
 }  // namespace
 }  // namespace viper::dem

@@ -40,7 +40,7 @@ if [ "$kind" = pour ]; then
   # CSV frame) as a LAMMPS data file: both codes start from the same configuration.
   n=25000
   POCL_CACHE_DIR="${POCL_CACHE_DIR:-$PWD/build/pocl-cache}" "$bin/viper" run -n 0 -o "$work/frames" \
-    -f csv -e 1 -q
+    -f csv -e 1 -q > /dev/null
   python3 - "$work/frames/pour_00000000.csv" "$work/pour.data" <<'PYTHON'
 import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))

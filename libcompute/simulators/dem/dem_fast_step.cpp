@@ -266,6 +266,7 @@ DemFastStep::GroupCounts DemFastStep::group_counts() const {
             continue;
         ++counts.ordered;
         counts.ranked += header[1] != 0 ? 1 : 0;
+        counts.offsets += header[0];
     }
     return counts;
 }

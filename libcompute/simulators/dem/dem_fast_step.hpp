@@ -78,6 +78,7 @@ class DemFastStep {
     // Reads the group lists back from the device (diagnostics, tests).
     struct GroupCounts {
         std::uint32_t groups = 0, ordered = 0, ranked = 0;
+        std::uint64_t offsets = 0;  // entries of the offset lists of the ordered groups
     };
     GroupCounts group_counts() const;
 
