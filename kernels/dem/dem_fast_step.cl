@@ -87,10 +87,12 @@ enum { B_HX, B_HY, B_HZ, B_LX, B_LY, B_LZ, B_TRAVEL, BUILT_ARRAYS };
  *   [0] the count of entries, or GATHER_LISTS: the step uses the per-lane lists;
  *   [1] 0: every lane's list ascends in slots, so contacts are added as they come; else K, the
  *       longest list: the step keeps K ranked accumulators (see RANKED_MAX);
- *   then per entry (ENTRY_UINTS): the offset d, the bits of the lanes that list j = i + d, and
- *   per lane the place (rank) of j in that lane's list. */
+ *   then per entry two uints, the offset d and the bits of the lanes that list j = i + d;
+ *   from RANKS_AT(group_stride) on, VW uints per entry: per lane the place (rank) of j in that
+ *   lane's list (apart, so that the plain form reads its entries from one or two cache lines).
+ * group_stride = 2 + capacity * (2 + VW) for a capacity of entries. */
 #define GATHER_LISTS 0xFFFFFFFFu
-#define ENTRY_UINTS (2 + VW)
+#define RANKS_AT(group_stride) (2 + 2 * (((group_stride)-2) / (2 + VW)))
 /* Lists of at most RANKED_MAX entries may be summed through ranked accumulators; a group with a
  * longer list whose lists do not ascend in slots uses the per-lane lists. */
 #define RANKED_MAX 16
@@ -403,7 +405,8 @@ __kernel void dem_fast_group_offsets(__global const uint* neighbour_counts,
             n = GATHER_LISTS;
             break;
         }
-        __global uint* entry = entries + (size_t)n * ENTRY_UINTS;
+        __global uint* entry = entries + 2 * n;
+        __global uint* entry_ranks = header + RANKS_AT(group_stride) + (size_t)n * VW;
         uint bits = 0;
         for (uint l = 0; l < VW; ++l) {
             const uint i = first + l;
@@ -415,7 +418,7 @@ __kernel void dem_fast_group_offsets(__global const uint* neighbour_counts,
                     ascending &= (int)k > last_rank[l];
                     last_rank[l] = (int)k;
                 }
-            entry[2 + l] = rank;
+            entry_ranks[l] = rank;
         }
         entry[0] = as_uint((int)best);
         entry[1] = bits;
@@ -612,11 +615,10 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
         place.lanes = (vuint)(0);
         place.rank = (vint)(0);
         if (ordered) {
-            __global const uint* entry = offsets + 2 + (size_t)e * ENTRY_UINTS;
-            place.j = (int)first + as_int(entry[0]); /* lane 0's, >= 1 - VW */
-            place.listed = (((vuint)(entry[1]) >> LANE_IDS) & 1u) != 0u;
+            place.j = (int)first + as_int(offsets[2 + 2 * e]); /* lane 0's, >= 1 - VW */
+            place.listed = (((vuint)(offsets[3 + 2 * e]) >> LANE_IDS) & 1u) != 0u;
             if (ranks != 0)
-                place.rank = as_vint(VLOAD_U(entry + 2));
+                place.rank = as_vint(VLOAD_U(offsets + RANKS_AT(group_stride) + (size_t)e * VW));
         } else {
             place.listed = (vuint)(e) < counts;
             const vuint entry = place.listed ? row + e : (vuint)(0);
