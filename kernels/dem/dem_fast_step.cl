@@ -21,12 +21,14 @@
  * integrators/velocity_verlet.cl per component, with FP_CONTRACT OFF, so a lane computes what
  * the thesis program computes for its sphere (tests/simulators/dem/dem_fast_step_test.cpp
  * checks the bits). A lane's contacts are summed in the order of its neighbour list (ascending
- * j), then its group's walls in ascending order: a gather, no atomics, repeatable bit for bit.
- * Lanes without a contact are masked (select), never branched on. Neighbours are loaded either
- * by offset lists (one vector load per array and offset d = j - i shared by the group: spheres
- * in spatial order) or lane by lane from the per-lane lists (dem_fast_group_offsets decides per
- * group). Walls are a short per-group list (walls a lane can reach before the next rebuild),
- * made with the neighbour lists, so the six walls of a box cost nothing inside.
+ * sphere id), then its group's walls in ascending order: a gather, no atomics, repeatable bit
+ * for bit. Lanes without a contact are masked (select), never branched on. Neighbours are loaded
+ * either by offset lists (one vector load per array and offset d = j - i shared by the group:
+ * spheres in spatial order; where a lane's list does not ascend in slots, its terms wait in
+ * ranked accumulators and are added in list order) or lane by lane from the per-lane lists
+ * (dem_fast_group_offsets decides per group). Walls are a short per-group list (walls a lane can
+ * reach before the next rebuild), made with the neighbour lists, so the six walls of a box cost
+ * nothing inside.
  *
  * Spatial order: the state is stored by *slot*, not by sphere id. At each list build the spheres
  * are re-sorted into the row order of a fine grid (cells a little under a diameter), so a group
