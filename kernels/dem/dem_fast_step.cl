@@ -85,16 +85,18 @@ enum { B_HX, B_HY, B_HZ, B_LX, B_LY, B_LZ, B_TRAVEL, BUILT_ARRAYS };
 #define AT(a, i) ((size_t)(a)*pitch + (size_t)(VW + (int)(i)))
 #define LOADV(buffer, array) VLOAD((buffer) + AT(array, first))
 #define STOREV(value, buffer, array) VSTORE((value), (buffer) + AT(array, first))
-/* The offset list of group g at group_offsets + g * group_stride (dem_fast_group_offsets):
+/* The offset list of group g at group_offsets + g * GROUP_STRIDE(capacity), for a capacity of
+ * `offset_capacity` entries (dem_fast_group_offsets):
  *   [0] the count of entries, or GATHER_LISTS: the step uses the per-lane lists;
  *   [1] 0: every lane's list ascends in slots, so contacts are added as they come; else K, the
  *       longest list: the step keeps K ranked accumulators (see RANKED_MAX);
  *   then per entry two uints, the offset d and the bits of the lanes that list j = i + d;
- *   from RANKS_AT(group_stride) on, VW uints per entry: per lane the place (rank) of j in that
+ *   from RANKS_AT(capacity) on, VW uints per entry: per lane the place (rank) of j in that
  *   lane's list (apart, so that the plain form reads its entries from one or two cache lines).
- * group_stride = 2 + capacity * (2 + VW) for a capacity of entries. */
+ * The host sizes the buffer by the same layout (DemFastStep::group_stride). */
 #define GATHER_LISTS 0xFFFFFFFFu
-#define RANKS_AT(group_stride) (2 + 2 * (((group_stride)-2) / (2 + VW)))
+#define GROUP_STRIDE(capacity) (2 + (size_t)(capacity) * (2 + VW))
+#define RANKS_AT(capacity) (2 + 2 * (size_t)(capacity))
 /* Lists of at most RANKED_MAX entries may be summed through ranked accumulators; a group with a
  * longer list whose lists do not ascend in slots uses the per-lane lists. */
 #define RANKED_MAX 16
@@ -371,8 +373,8 @@ __kernel void dem_fast_prepare_lists(__global const float* state, __global const
 __kernel void dem_fast_group_offsets(__global const uint* neighbour_counts,
                                      __global const uint* neighbours, const uint neighbour_capacity,
                                      __global uint* group_offsets, const uint offset_capacity,
-                                     const uint offsets_per_place, const uint group_stride,
-                                     const uint count, const uint pitch) {
+                                     const uint offsets_per_place, const uint count,
+                                     const uint pitch) {
     const uint g = get_global_id(0);
     if (g * VW >= pitch - 2 * VW)
         return;
@@ -386,7 +388,7 @@ __kernel void dem_fast_group_offsets(__global const uint* neighbour_counts,
         last_rank[l] = -1;
     }
     const uint capacity = min(offset_capacity, offsets_per_place * longest);
-    __global uint* header = group_offsets + (size_t)g * group_stride;
+    __global uint* header = group_offsets + g * GROUP_STRIDE(offset_capacity);
     __global uint* entries = header + 2;
     uint n = 0;
     int ascending = 1;
@@ -408,7 +410,7 @@ __kernel void dem_fast_group_offsets(__global const uint* neighbour_counts,
             break;
         }
         __global uint* entry = entries + 2 * n;
-        __global uint* entry_ranks = header + RANKS_AT(group_stride) + (size_t)n * VW;
+        __global uint* entry_ranks = header + RANKS_AT(offset_capacity) + (size_t)n * VW;
         uint bits = 0;
         for (uint l = 0; l < VW; ++l) {
             const uint i = first + l;
@@ -546,7 +548,7 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
                             __global float* orientations, __global const float* properties,
                             __global const uint* material, __global const uint* neighbour_counts,
                             __global const uint* neighbours, const uint neighbour_capacity,
-                            __global const uint* group_offsets, const uint group_stride,
+                            __global const uint* group_offsets, const uint offset_capacity,
                             __global const float4* wall_point, __global const float4* wall_normal,
                             __global const uint* wall_material, __global const uint* group_walls,
                             __global const float4* pairs, __global float* result,
@@ -591,7 +593,7 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
     const float worst_floor = forces_only ? -1.0f : 0.999f * max_overlap_ratio;
 
     /* ---- sphere contacts, each lane in the order of its own list (ascending j) ---- */
-    __global const uint* offsets = group_offsets + (size_t)g * group_stride;
+    __global const uint* offsets = group_offsets + g * GROUP_STRIDE(offset_capacity);
     const uint offset_count = offsets[0];
     /* Spatially ordered groups: neighbours i + d for all lanes, one vector load per array.
      * Otherwise lane l takes the k-th entry of its own list. One loop for both forms, so that
@@ -620,7 +622,7 @@ __kernel void dem_fast_step(__global const float* state, __global float* next_st
             place.j = (int)first + as_int(offsets[2 + 2 * e]); /* lane 0's, >= 1 - VW */
             place.listed = (((vuint)(offsets[3 + 2 * e]) >> LANE_IDS) & 1u) != 0u;
             if (ranks != 0)
-                place.rank = as_vint(VLOAD_U(offsets + RANKS_AT(group_stride) + (size_t)e * VW));
+                place.rank = as_vint(VLOAD_U(offsets + RANKS_AT(offset_capacity) + (size_t)e * VW));
         } else {
             place.listed = (vuint)(e) < counts;
             const vuint entry = place.listed ? row + e : (vuint)(0);

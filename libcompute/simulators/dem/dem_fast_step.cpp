@@ -201,12 +201,10 @@ void DemFastStep::prepare_lists(const DemFastBinding& b, const vp_dem_params& pa
     // ordered spheres has about as many distinct offsets as one lane has neighbours; others use
     // the per-lane lists.
     offset_capacity_ = kOffsetsPerPlace * lists.capacity;
-    group_stride_ = 2 + offset_capacity_ * (2 + width_);  // see GATHER_LISTS in the kernel
     ensure_buffer(context_.buffers(), group_offsets_, "dem fast", "group offsets",
-                  std::size_t{groups_} * group_stride_ * sizeof(vp_uint));
+                  std::size_t{groups_} * group_stride() * sizeof(vp_uint));
     kernels.set_args(offsets_, slot_neighbours_.counts, slot_neighbours_.neighbours, lists.capacity,
-                     group_offsets_, offset_capacity_, kOffsetsPerPlace, group_stride_, b.spheres,
-                     pitch_);
+                     group_offsets_, offset_capacity_, kOffsetsPerPlace, b.spheres, pitch_);
     kernels.enqueue_elements(offsets_, groups_, VP_PARTICLE_LOCAL_SIZE);
 }
 
@@ -246,7 +244,7 @@ void DemFastStep::launch_step(const DemFastBinding& b, const vp_dem_params& para
     const auto& lists = slot_neighbours_;
     kernels.set_args(step_, state_[from], state_[1 - from], orientations_[sorted_],
                      properties_[sorted_], material_[sorted_], lists.counts, lists.neighbours,
-                     lists.capacity, group_offsets_, group_stride_, b.wall_point, b.wall_normal,
+                     lists.capacity, group_offsets_, offset_capacity_, b.wall_point, b.wall_normal,
                      b.wall_material, group_walls_, b.pair_table, result_, built_, status_, ids_,
                      vp_uint(status_slot_), params, to_cl(limits.domain_min),
                      to_cl(limits.domain_max), limits.max_overlap_ratio, 0.5f * b.settings.skin,
@@ -261,7 +259,7 @@ DemFastStep::GroupCounts DemFastStep::group_counts() const {
     const auto entries = context_.buffers().read_all<vp_uint>(group_offsets_);
     counts.groups = groups_;
     for (std::size_t g = 0; g < groups_; ++g) {
-        const vp_uint* header = entries.data() + g * group_stride_;
+        const vp_uint* header = entries.data() + g * group_stride();
         if (header[0] == 0xFFFFFFFFu)  // GATHER_LISTS
             continue;
         ++counts.ordered;

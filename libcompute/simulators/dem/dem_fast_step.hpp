@@ -12,6 +12,7 @@
 // (DemSimulator::thesis_program()), bit for bit on PoCL, in either order.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "broadphase/broadphase.hpp"
@@ -89,6 +90,9 @@ class DemFastStep {
                        Broadphase& broadphase);
     void launch_step(const DemFastBinding& binding, const vp_dem_params& params,
                      const DemFastLimits& limits, int from, bool forces_only);
+    // uints per group offset list (GROUP_STRIDE in the kernel): count and ranks, then per entry
+    // the offset and lane bits, then per entry a rank per lane.
+    std::size_t group_stride() const { return 2 + std::size_t{offset_capacity_} * (2 + width_); }
 
     ComputeContext& context_;
     unsigned width_;
@@ -109,7 +113,6 @@ class DemFastStep {
     std::uint32_t groups_ = 0;           // spheres / width, rounded up
     std::uint32_t pitch_ = 0;            // floats per SoA array: (groups + 2) * width
     std::uint32_t offset_capacity_ = 0;  // entries per group offset list
-    std::uint32_t group_stride_ = 0;     // uints per group offset list
     int current_ = 0;                    // state_[current_] holds P(n+1)
     int sorted_ = 0;                     // the orientations_, properties_, material_ in use
     int status_slot_ = 0;                // steps alternate between two status slots
